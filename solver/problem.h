@@ -114,7 +114,9 @@ struct SolverSettings {
   bool per_block_penalty = false;
   InequalityMethod inequality_method = InequalityMethod::kPenalty;
   double barrier_mu = 1e-2;       // initial barrier weight (barrier method)
-  double barrier_delta = 1.0;     // barrier is active where g < delta (scaled per constraint)
+  // The barrier is active where g < delta; delta = barrier_delta x the constraint's natural
+  // scale (a quarter of a bound's range, 1 for a one-sided bound, r^2 for an obstacle).
+  double barrier_delta = 1.0;
   // DIRTREL's lifted blocks (Riccati, funnel, funnel cost, robust inputs): hand-derived
   // Jacobians of the matrix algebra on top of the Jet-derived linearisation (fast), or
   // DynamicAutoDiffCostFunction through the whole block (the reference).

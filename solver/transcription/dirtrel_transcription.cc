@@ -146,7 +146,8 @@ void AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
                          {vars->state(i), funnel->S(i)},
                          "robust obstacle " + std::to_string(k) + ", knot " + std::to_string(i),
                          std::vector<double>(rs.rule == RobustRule::kPaper ? 2 * nx : 1,
-                                             std::max(1e-3, o.radius * o.radius)));
+                                             std::max(1e-3, problem.solver.barrier_delta *
+                                                                o.radius * o.radius)));
     }
   }
 }

@@ -22,13 +22,14 @@ namespace {
 
 bool HasFiniteBound(const Bounds& b) { return b.lower.size() > 0 && b.any(); }
 
-// Barrier scales: the bound's natural size (range, or |bound|, at least 1e-3).
-std::vector<double> BoundDeltas(const Bounds& b) {
+// Barrier scales: `factor` (solver.barrier_delta) times the bound's natural size (a quarter of
+// the range, or 1 for a one-sided bound), at least 1e-3.
+std::vector<double> BoundDeltas(const Bounds& b, double factor) {
   std::vector<double> d;
   for (int j = 0; j < b.lower.size(); ++j) {
     const bool lo = std::isfinite(b.lower[j]), hi = std::isfinite(b.upper[j]);
     const double range = (lo && hi) ? 0.25 * (b.upper[j] - b.lower[j]) : 1.0;
-    const double scale = std::max(1e-3, range);
+    const double scale = std::max(1e-3, factor * range);
     if (lo) d.push_back(scale);
     if (hi) d.push_back(scale);
   }
@@ -70,14 +71,14 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
   }
   // Bounds and obstacles.
   if (HasFiniteBound(problem.input_bounds)) {
-    const auto deltas = BoundDeltas(problem.input_bounds);
+    const auto deltas = BoundDeltas(problem.input_bounds, problem.solver.barrier_delta);
     for (int i = 0; i + 1 < N; ++i) {
       out->AddInequality(BoundResidual(problem.input_bounds.lower, problem.input_bounds.upper),
                          {vars->input(i)}, "input bounds, interval " + std::to_string(i), deltas);
     }
   }
   if (HasFiniteBound(problem.state_bounds)) {
-    const auto deltas = BoundDeltas(problem.state_bounds);
+    const auto deltas = BoundDeltas(problem.state_bounds, problem.solver.barrier_delta);
     for (int i = 0; i < N; ++i) {
       out->AddInequality(BoundResidual(problem.state_bounds.lower, problem.state_bounds.upper),
                          {vars->state(i)}, "state bounds, knot " + std::to_string(i), deltas);
@@ -89,7 +90,7 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
     for (int i = o.first_knot; i <= last; ++i) {
       out->AddInequality(CircleObstacleResidual(o, nx), {vars->state(i)},
                          "obstacle " + std::to_string(k) + ", knot " + std::to_string(i),
-                         {std::max(1e-3, o.radius * o.radius)});
+                         {std::max(1e-3, problem.solver.barrier_delta * o.radius * o.radius)});
     }
   }
   // Costs.
@@ -121,7 +122,7 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
     hb.lower = Eigen::VectorXd::Constant(1, problem.time.min_duration / (N - 1));
     hb.upper = Eigen::VectorXd::Constant(1, problem.time.max_duration / (N - 1));
     out->AddInequality(BoundResidual(hb.lower, hb.upper), {h}, "time step bounds",
-                       BoundDeltas(hb));
+                       BoundDeltas(hb, problem.solver.barrier_delta));
   }
 }
 

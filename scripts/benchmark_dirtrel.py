@@ -3,7 +3,8 @@
 outer and inner iterations, time per inner iteration, and the DIRTREL/DIRTRAN ratio, as the
 README's table. Also runs dirtrel_benchmark for the stride table and the per-iteration split.
 
-Usage: scripts/benchmark_dirtrel.py [--build build] [--knots 51,101,201,401] [--quick]
+Usage: scripts/benchmark_dirtrel.py [--build build] [--knots 51,101,201,401]
+                                    [--skip_table] [--skip_micro]
 
 Both methods run in the same invocation of this script, one after the other, on the same
 machine state. DIRTREL's time is that of its own solve (solution.json's dirtrel_seconds); its
@@ -11,6 +12,8 @@ DIRTRAN warm start is the DIRTRAN column. A run that does not converge is marked
 """
 import argparse
 import os
+import subprocess
+import sys
 import tempfile
 
 from dirtrel_runs import ROOT, solve
@@ -21,7 +24,33 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--knots", default="51,101,201,401")
     ap.add_argument("--problems", default="pendulum,cartpole")
+    ap.add_argument("--skip_table", action="store_true", help="only the dirtrel_benchmark runs")
+    ap.add_argument("--skip_micro", action="store_true", help="only the solve table")
     args = ap.parse_args()
+    if not args.skip_table:
+        solve_table(args)
+    if not args.skip_micro:
+        micro_benchmarks(args.build)
+
+
+def micro_benchmarks(build):
+    """dirtrel_benchmark: the stride table, then ms per LM iteration (analytic against autodiff
+    lifted Jacobians) on the nx = 12 linear system at N = 61 and on the cart-pole at N = 101."""
+    tool = os.path.join(build, "bin", "dirtrel_benchmark")
+    runs = [["--mode=stride"],
+            ["--mode=iteration", "--problem=" + os.path.join(ROOT, "data/problems/linear12.yaml"),
+             "--knots=61"],
+            ["--mode=iteration", "--problem=" + os.path.join(ROOT, "data/problems/cartpole.yaml")]]
+    for flags in runs:
+        print(flush=True)
+        r = subprocess.run([tool] + flags, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True, cwd=ROOT)
+        if r.returncode != 0:
+            sys.exit("failed: " + " ".join([tool] + flags) + "\n" + r.stderr)
+        print(r.stdout.rstrip(), flush=True)
+
+
+def solve_table(args):
     knots = [int(k) for k in args.knots.split(",")]
     print("| problem | N | DIRTRAN s | outer | inner | ms/iter | DIRTREL s | outer | inner | "
           "ms/iter | DIRTREL/DIRTRAN | l_W DIRTRAN | l_W DIRTREL |")

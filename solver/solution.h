@@ -24,6 +24,7 @@ struct OuterIterationRecord {
   int inner_iterations = 0;
   double step_norm = 0.0;     // inf-norm of the change of the decision variables
   double seconds = 0.0;       // since the solve started
+  std::string worst;          // label of the most violated constraint block
 };
 
 struct Solution {

@@ -130,6 +130,7 @@ Solution MakeSolution() {
     r.inner_iterations = 20 + i;
     r.step_norm = 0.1 * (i + 1);
     r.seconds = 0.01 * (i + 1);
+    r.worst = "dynamics defect, interval " + std::to_string(3 + i);
     s.history.push_back(r);
   }
   return s;
@@ -235,6 +236,7 @@ TEST_F(SolutionIoTest, RoundTripKeepsEveryFieldExactly) {
     EXPECT_EQ(r.history[i].inner_iterations, s.history[i].inner_iterations);
     EXPECT_SAME(r.history[i].step_norm, s.history[i].step_norm);
     EXPECT_SAME(r.history[i].seconds, s.history[i].seconds);
+    EXPECT_EQ(r.history[i].worst, s.history[i].worst);
   }
 }
 
@@ -314,7 +316,8 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
   }
   EXPECT_EQ(history_keys,
             (std::set<std::string>{"iteration", "phase", "cost", "max_violation", "rho",
-                                   "inner_iterations", "step_norm", "seconds"}));
+                                   "inner_iterations", "step_norm", "seconds",
+                                   "worst_constraint"}));
 
   // Shapes as documented: K is (N-1) x nu x nx, P is N x nx x nx; an empty matrix is [].
   EXPECT_EQ(root["K"].size(), 2u);

@@ -147,6 +147,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     record.inner_iterations = inner;
     record.step_norm = MaxAbsDifference(current, previous);
     record.seconds = elapsed();
+    record.worst = v.worst;
     result.history.push_back(record);
     if (on_iteration) on_iteration(record);
     previous = current;

@@ -113,6 +113,8 @@ class PenalizedProblem {
   bool EstimateEqualityMultipliers();
   bool HasInequalities() const;
   int NumConstraintBlocks() const { return int(constraints_.size()); }
+  // Constraint block k (0 <= k < NumConstraintBlocks()), in the order they were added.
+  const ConstraintBlock& constraint_block(int k) const { return *constraints_.at(size_t(k)); }
 
  private:
   struct CostTerm {

@@ -94,6 +94,7 @@ std::string SolutionToJson(const Solution& s) {
     w.Key("inner_iterations").Int(r.inner_iterations);
     w.Key("step_norm").Number(r.step_norm);
     w.Key("seconds").Number(r.seconds);
+    w.Key("worst_constraint").String(r.worst);
     w.EndObject();
   }
   w.EndArray();
@@ -342,6 +343,10 @@ Solution ReadSolutionJson(const std::string& path) {
     r.inner_iterations = in.Int(in.At(item, "inner_iterations"));
     r.step_norm = in.Number(in.At(item, "step_norm"));
     r.seconds = in.Number(in.At(item, "seconds"));
+    // Added after dirtrel.solution/1 was first written; older files lack it.
+    if (item.node.IsMap() && item.node["worst_constraint"].IsDefined()) {
+      r.worst = in.String(in.At(item, "worst_constraint"));
+    }
     s.history.push_back(r);
   }
   return s;

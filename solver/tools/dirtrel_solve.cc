@@ -97,9 +97,9 @@ void ApplyFlags(dirtrel::Problem* p) {
 }
 
 void PrintIteration(const dirtrel::OuterIterationRecord& r) {
-  std::printf("%5d  %-11s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs\n", r.iteration,
+  std::printf("%5d  %-11s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
               r.phase.c_str(), r.cost, r.max_violation, r.rho, r.inner_iterations, r.step_norm,
-              r.seconds);
+              r.seconds, r.worst.c_str());
   std::fflush(stdout);
 }
 
@@ -174,8 +174,8 @@ int Run() {
               robot->NumDisturbances(), dirtrel::ToString(problem.method),
               dirtrel::ToString(problem.integrator), problem.knots, problem.time.min_duration,
               problem.time.max_duration);
-  std::printf("%5s  %-11s  %13s  %9s  %8s  %6s  %9s  %9s\n", "outer", "phase", "cost",
-              "max viol", "rho/mu", "inner", "step", "time");
+  std::printf("%5s  %-11s  %13s  %9s  %8s  %6s  %9s  %9s  %s\n", "outer", "phase", "cost",
+              "max viol", "rho/mu", "inner", "step", "time", "worst constraint");
   dirtrel::InstallInterruptHandler();
   const dirtrel::Solution s = dirtrel::Solve(problem, robot, options, PrintIteration);
 

@@ -38,9 +38,9 @@ def micro_benchmarks(build):
     lifted Jacobians) on the nx = 12 linear system at N = 61 and on the cart-pole at N = 101."""
     tool = os.path.join(build, "bin", "dirtrel_benchmark")
     runs = [["--mode=stride"],
-            ["--mode=iteration", "--problem=" + os.path.join(ROOT, "data/problems/linear12.yaml"),
+            ["--mode=iteration", "--problem=data/problems/linear12.yaml",
              "--knots=61"],
-            ["--mode=iteration", "--problem=" + os.path.join(ROOT, "data/problems/cartpole.yaml")]]
+            ["--mode=iteration", "--problem=data/problems/cartpole.yaml"]]
     for flags in runs:
         print(flush=True)
         r = subprocess.run([tool] + flags, stdout=subprocess.PIPE, stderr=subprocess.PIPE,

@@ -92,7 +92,8 @@ TEST(Cli, MissingProblemFlagIsBadInput) {
 TEST(Cli, BadFlagValuesAreBadInput) {
   const std::string pendulum =
       "--problem=" + std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml";
-  for (const char* flag : {"--method=dirtrex", "--integrator=leapfrog", "--knots=1"}) {
+  for (const char* flag : {"--method=dirtrex", "--integrator=leapfrog", "--knots=1",
+                           "--robust_rule=sigma", "--lifted_jacobians=numeric"}) {
     SCOPED_TRACE(flag);
     const RunResult r = RunSolver(pendulum + " " + flag + " --out=" + TempDir("flags"));
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -130,6 +131,16 @@ TEST(Cli, NotConvergedStillWritesTheBestIterate) {
   EXPECT_EQ(s.status, "max_iterations");
   EXPECT_EQ(s.outer_iterations, 2);
   EXPECT_GT(s.max_violation, 1e-6);
+}
+
+// --robust_rule overrides the problem file's robust.rule (paper); solution.json records it.
+TEST(Cli, RobustRuleFlagSelectsTheRule) {
+  const std::string out = TempDir("rule");
+  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
+                                "/data/problems/pendulum.yaml --method=dirtrel "
+                                "--robust_rule=support --max_iterations=1 --noplot --out=" + out);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
+  EXPECT_EQ(ReadSolutionJson(out + "/solution.json").robust_rule, "support");
 }
 
 // Warm start from a solution.json: the solve starts at the optimum and converges at once.

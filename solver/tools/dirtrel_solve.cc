@@ -43,6 +43,10 @@ DEFINE_string(initial_guess, "", "Warm start from this solution.json (resampled 
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
               "Jet-derived linearisation) or autodiff (DynamicAutoDiffCostFunction throughout).");
+DEFINE_string(robust_rule, "",
+              "DIRTREL's robust constraints: paper (the sigma points +- columns of E^1/2) or "
+              "support (the exact support function; first order for obstacles). Default: the "
+              "problem file's robust.rule, else paper.");
 DEFINE_bool(verbose, false, "Also print Ceres' own per-iteration lines.");
 DEFINE_bool(plot, true, "Write trajectory.png (needs gnuplot).");
 DEFINE_bool(list_robots, false,
@@ -78,6 +82,9 @@ void ApplyFlags(dirtrel::Problem* p) {
       if (o.last_knot == p->knots - 1) o.last_knot = FLAGS_knots - 1;
     }
     p->knots = FLAGS_knots;
+  }
+  if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {
+    throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use paper or support");
   }
   if (FLAGS_threads < 0) throw InputError("--threads must be positive");
   if (FLAGS_threads > 0) p->solver.threads = FLAGS_threads;

@@ -61,6 +61,22 @@ TEST(DirtrelEndToEnd, PendulumStaysClearOfTheTorqueLimit) {
   EXPECT_GT(b.h * (b.N - 1), a.h * (a.N - 1));
 }
 
+// With Euler, the prototype of DESIGN section 8 found T = 1.99 s, l_W = 1.22 and
+// max |u_i| = 2.63 for i >= 2; this code path must land on the same optimum. Tolerances: half
+// a unit of the prototype's printed digit for T and l_W; one unit for the peak input, the
+// quantity most sensitive to where a solve stops (measured 2.62498).
+TEST(DirtrelEndToEnd, PendulumEulerMatchesThePrototype) {
+  PreparedProblem p = Prepared("pendulum.yaml", Method::kDirtrel);
+  p.problem.integrator = Integrator::kEuler;
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_NEAR(s.h * (s.N - 1), 1.99, 0.005);
+  EXPECT_NEAR(s.cost_robust_algorithm1, 1.22, 0.005);
+  double peak = 0;
+  for (int i = 1; i < s.u.rows(); ++i) peak = std::max(peak, std::abs(s.u(i, 0)));
+  EXPECT_NEAR(peak, 2.63, 0.01);
+}
+
 // On a converged solve the lifted variables define K, E and l_W as the recursions do. The
 // lifted defects are met to the constraint tolerance in absolute terms (S is O(1e-2) here), so
 // the run uses a tolerance of 1e-9 for the relative agreement of 1e-6 to be meaningful.

@@ -101,18 +101,12 @@ class FunnelDefectPendulumTest : public ::testing::TestWithParam<Integrator> {};
 
 TEST_P(FunnelDefectPendulumTest, JacobiansMatchCentralDifferences) {
   const BlockData s = Make(testing::PendulumLiftedCase(GetParam(), 3), 17);
-  // kJacobianTolerance (1e-6 relative): see jacobian_check.h.
-  const auto ad = testing::CheckJacobians(*Autodiff(s), s.params);
-  EXPECT_TRUE(ad.ok()) << "autodiff: " << ad.max_error << " at " << ad.worst;
-  const auto an = testing::CheckJacobians(*Analytic(s), s.params);
-  EXPECT_TRUE(an.ok()) << "analytic: " << an.max_error << " at " << an.worst;
+  testing::ExpectJacobiansMatchCentralDifferences(*Analytic(s), *Autodiff(s), s.params);
 }
 
 TEST_P(FunnelDefectPendulumTest, AnalyticAgreesWithAutodiff) {
   const BlockData s = Make(testing::PendulumLiftedCase(GetParam(), 3), 17);
-  // Rounding of the same quantities: 1e-9 relative to max(1, |J|).
-  const auto agree = testing::CompareCostFunctions(*Analytic(s), *Autodiff(s), s.params);
-  EXPECT_LE(agree.max_error, 1e-9) << agree.worst;
+  testing::ExpectAnalyticAgreesWithAutodiff(*Analytic(s), *Autodiff(s), s.params);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, FunnelDefectPendulumTest,
@@ -121,14 +115,8 @@ INSTANTIATE_TEST_SUITE_P(Integrators, FunnelDefectPendulumTest,
 
 TEST(FunnelDefectTest, JacobiansOnLinearSystemWithTwoInputsAndDisturbances) {
   const BlockData s = Make(testing::LinearLiftedCase(9), 23);
-  // kJacobianTolerance (1e-6 relative): see jacobian_check.h.
-  const auto ad = testing::CheckJacobians(*Autodiff(s), s.params);
-  EXPECT_TRUE(ad.ok()) << "autodiff: " << ad.max_error << " at " << ad.worst;
-  const auto an = testing::CheckJacobians(*Analytic(s), s.params);
-  EXPECT_TRUE(an.ok()) << "analytic: " << an.max_error << " at " << an.worst;
-  // Rounding only: 1e-9 relative.
-  const auto agree = testing::CompareCostFunctions(*Analytic(s), *Autodiff(s), s.params);
-  EXPECT_LE(agree.max_error, 1e-9) << agree.worst;
+  testing::ExpectJacobiansMatchCentralDifferences(*Analytic(s), *Autodiff(s), s.params);
+  testing::ExpectAnalyticAgreesWithAutodiff(*Analytic(s), *Autodiff(s), s.params);
 }
 
 TEST(FunnelDefectTest, PrefilledCacheGivesTheSameNumbers) {

@@ -79,20 +79,14 @@ TEST_P(RiccatiDefectPendulumTest, JacobiansMatchCentralDifferences) {
   const LiftedCase c = testing::PendulumLiftedCase(GetParam(), 3);
   std::mt19937 rng(5);
   const auto p = Params(c, testing::RandomSpd(2, &rng));
-  // kJacobianTolerance (1e-6 relative): see jacobian_check.h.
-  const auto ad = testing::CheckJacobians(*Autodiff(c), p);
-  EXPECT_TRUE(ad.ok()) << "autodiff: " << ad.max_error << " at " << ad.worst;
-  const auto an = testing::CheckJacobians(*Analytic(c), p);
-  EXPECT_TRUE(an.ok()) << "analytic: " << an.max_error << " at " << an.worst;
+  testing::ExpectJacobiansMatchCentralDifferences(*Analytic(c), *Autodiff(c), p);
 }
 
 TEST_P(RiccatiDefectPendulumTest, AnalyticAgreesWithAutodiff) {
   const LiftedCase c = testing::PendulumLiftedCase(GetParam(), 3);
   std::mt19937 rng(5);
   const auto p = Params(c, testing::RandomSpd(2, &rng));
-  // Both exact up to rounding of the same quantities: 1e-9 relative to max(1, |J|).
-  const auto agree = testing::CompareCostFunctions(*Analytic(c), *Autodiff(c), p);
-  EXPECT_LE(agree.max_error, 1e-9) << agree.worst;
+  testing::ExpectAnalyticAgreesWithAutodiff(*Analytic(c), *Autodiff(c), p);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, RiccatiDefectPendulumTest,
@@ -104,14 +98,8 @@ TEST(RiccatiDefectTest, JacobiansOnLinearSystemWithTwoInputs) {
   const LiftedCase c = testing::LinearLiftedCase(9);
   std::mt19937 rng(13);
   const auto p = Params(c, testing::RandomSpd(3, &rng));
-  // kJacobianTolerance (1e-6 relative): see jacobian_check.h.
-  const auto ad = testing::CheckJacobians(*Autodiff(c), p);
-  EXPECT_TRUE(ad.ok()) << "autodiff: " << ad.max_error << " at " << ad.worst;
-  const auto an = testing::CheckJacobians(*Analytic(c), p);
-  EXPECT_TRUE(an.ok()) << "analytic: " << an.max_error << " at " << an.worst;
-  // Rounding only: 1e-9 relative.
-  const auto agree = testing::CompareCostFunctions(*Analytic(c), *Autodiff(c), p);
-  EXPECT_LE(agree.max_error, 1e-9) << agree.worst;
+  testing::ExpectJacobiansMatchCentralDifferences(*Analytic(c), *Autodiff(c), p);
+  testing::ExpectAnalyticAgreesWithAutodiff(*Analytic(c), *Autodiff(c), p);
 }
 
 TEST(RiccatiDefectTest, PrefilledCacheGivesTheSameNumbers) {

@@ -144,11 +144,7 @@ TEST_P(RobustInputBoundJacobianTest, JacobiansMatchCentralDifferences) {
   const bool pendulum = std::get<1>(GetParam());
   const BlockData s = pendulum ? Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 67)
                            : Make(testing::LinearLiftedCase(9), 71);
-  // kJacobianTolerance (1e-6 relative): see jacobian_check.h.
-  const auto ad = testing::CheckJacobians(*Autodiff(s, rule), s.params);
-  EXPECT_TRUE(ad.ok()) << "autodiff: " << ad.max_error << " at " << ad.worst;
-  const auto an = testing::CheckJacobians(*Analytic(s, rule), s.params);
-  EXPECT_TRUE(an.ok()) << "analytic: " << an.max_error << " at " << an.worst;
+  testing::ExpectJacobiansMatchCentralDifferences(*Analytic(s, rule), *Autodiff(s, rule), s.params);
 }
 
 TEST_P(RobustInputBoundJacobianTest, AnalyticAgreesWithAutodiff) {
@@ -156,9 +152,7 @@ TEST_P(RobustInputBoundJacobianTest, AnalyticAgreesWithAutodiff) {
   const bool pendulum = std::get<1>(GetParam());
   const BlockData s = pendulum ? Make(testing::PendulumLiftedCase(Integrator::kRk4, 3), 67)
                            : Make(testing::LinearLiftedCase(9), 71);
-  // Rounding of the same quantities: 1e-9 relative to max(1, |J|).
-  const auto agree = testing::CompareCostFunctions(*Analytic(s, rule), *Autodiff(s, rule), s.params);
-  EXPECT_LE(agree.max_error, 1e-9) << agree.worst;
+  testing::ExpectAnalyticAgreesWithAutodiff(*Analytic(s, rule), *Autodiff(s, rule), s.params);
 }
 
 TEST_P(RobustInputBoundJacobianTest, ZeroWidthFunnelIsSmooth) {

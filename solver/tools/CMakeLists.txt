@@ -8,12 +8,10 @@ add_executable(dirtrel_benchmark dirtrel_benchmark.cc)
 target_link_libraries(dirtrel_benchmark PRIVATE dirtrel_solver gflags)
 dirtrel_set_warnings(dirtrel_benchmark)
 
-# Closed-loop simulation of a solution (issue 5).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dirtrel_simulate.cc)
-  add_executable(dirtrel_simulate dirtrel_simulate.cc)
-  target_link_libraries(dirtrel_simulate PRIVATE dirtrel_solver gflags)
-  dirtrel_set_warnings(dirtrel_simulate)
-endif()
+# Closed-loop simulation of a solution on the true plant (sweeps, funnel samples, plots).
+add_executable(dirtrel_simulate dirtrel_simulate.cc)
+target_link_libraries(dirtrel_simulate PRIVATE dirtrel_solver gflags)
+dirtrel_set_warnings(dirtrel_simulate)
 
 # Checks a robot plugin's derivatives before the solver uses it (the test suite's check,
 # plugins/plugin_check.h). Needs the loader only, not Ceres.
@@ -23,9 +21,6 @@ dirtrel_set_warnings(dirtrel_check_plugin)
 
 # The installed programs (dirtrel_benchmark is a development tool and stays in the build tree).
 # The loader finds plugins in <bin>/../lib/dirtrel/robots, in the build tree and installed.
-install(TARGETS dirtrel_solve dirtrel_check_plugin
+install(TARGETS dirtrel_solve dirtrel_simulate dirtrel_check_plugin
         EXPORT dirtrelTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(TARGET dirtrel_simulate)
-  install(TARGETS dirtrel_simulate EXPORT dirtrelTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()

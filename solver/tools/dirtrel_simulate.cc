@@ -37,6 +37,7 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
+#include "solver/tools/tool_main.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/json_writer.h"
 #include "solver/io/problem_file.h"
@@ -95,7 +96,7 @@ namespace {
 using dirtrel::InputError;
 
 constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
+using dirtrel::kExitBadInput;
 
 std::vector<std::string> SplitList(const std::string& text) {
   std::vector<std::string> out;
@@ -668,20 +669,13 @@ int Run() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
+  return dirtrel::ToolMain(
+      argc, argv,
       "simulates a solved plan and its TVLQR controller on the true nonlinear plant\n"
       "  dirtrel_simulate --solution=DIR/solution.json --problem=FILE [--set=m=1.2]\n"
       "                   [--disturbance=noise:2] [--sweep=mu:0:0.5:0.001]\n"
       "                   [--samples=25 --sample_parameter=m:0.8:1.2] [--out=DIR]\n"
-      "exit codes: 0 simulated (a failed swing-up is success=false, still 0), 2 bad input");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  try {
-    return Run();
-  } catch (const dirtrel::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dirtrel::PluginError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  }
+      "exit codes: 0 simulated (a failed swing-up is success=false, still 0), 2 bad input,\n"
+      "1 unexpected internal error",
+      Run);
 }

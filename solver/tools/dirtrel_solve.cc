@@ -16,6 +16,7 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
+#include "solver/tools/tool_main.h"
 #include "solver/interrupt.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/plot.h"
@@ -57,7 +58,7 @@ DEFINE_bool(list_robots, false,
 namespace {
 
 constexpr int kExitConverged = 0;
-constexpr int kExitBadInput = 2;
+using dirtrel::kExitBadInput;
 constexpr int kExitNotConverged = 3;
 
 std::string Stem(const std::string& path) {
@@ -220,18 +221,11 @@ int Run() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
+  return dirtrel::ToolMain(
+      argc, argv,
       "solves a trajectory-optimisation problem with DIRTRAN or DIRTREL\n"
       "  dirtrel_solve --problem=data/problems/pendulum.yaml [--method=dirtrel] [--out=DIR]\n"
-      "exit codes: 0 converged, 2 bad input, 3 not converged (best iterate still written)");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  try {
-    return Run();
-  } catch (const dirtrel::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dirtrel::PluginError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  }
+      "exit codes: 0 converged, 2 bad input, 3 not converged (best iterate still written),\n"
+      "1 unexpected internal error",
+      Run);
 }

@@ -20,6 +20,7 @@
 #include <Eigen/LU>
 
 #include <ceres/cost_function.h>
+#include <gtest/gtest.h>
 
 #include "dirtrel/robot_model.h"
 #include "plugins/loader.h"
@@ -258,6 +259,27 @@ inline Agreement CompareCostFunctions(const ceres::CostFunction& a, const ceres:
     }
   }
   return out;
+}
+
+// Every lifted block exists twice: the analytic ceres::CostFunction (the default) and the
+// autodiffed functor (the reference). Both Jacobians against central differences, with
+// kJacobianTolerance (jacobian_check.h).
+inline void ExpectJacobiansMatchCentralDifferences(const ceres::CostFunction& analytic,
+                                                   const ceres::CostFunction& autodiff,
+                                                   const std::vector<std::vector<double>>& params) {
+  const JacobianCheck ad = CheckJacobians(autodiff, params);
+  EXPECT_TRUE(ad.ok()) << "autodiff: " << ad.max_error << " at " << ad.worst;
+  const JacobianCheck an = CheckJacobians(analytic, params);
+  EXPECT_TRUE(an.ok()) << "analytic: " << an.max_error << " at " << an.worst;
+}
+
+// The analytic block against the autodiff reference: both exact, so they differ only by the
+// rounding of the same quantities, 1e-9 relative to max(1, |J|).
+inline void ExpectAnalyticAgreesWithAutodiff(const ceres::CostFunction& analytic,
+                                             const ceres::CostFunction& autodiff,
+                                             const std::vector<std::vector<double>>& params) {
+  const Agreement agree = CompareCostFunctions(analytic, autodiff, params);
+  EXPECT_LE(agree.max_error, 1e-9) << agree.worst;
 }
 
 }  // namespace testing

@@ -21,10 +21,9 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 
-from dirtrel_runs import ROOT, solve
+from dirtrel_runs import ROOT, solve, sweep_boundaries
 
 PROBLEM = os.path.join(ROOT, "data", "problems", "cartpole.yaml")
 SWINGS = [(1.0, 1.0), (1.0, 2.0), (2.0, 1.0), (2.0, 1.5), (2.0, 2.0)]
@@ -120,25 +119,15 @@ def main():
         for method in ("dirtran", "dirtrel"):
             solutions.append(os.path.join(r["dir"], method, "solution.json"))
             labels.append(f"{method}{k}")
-    sim = [os.path.join(args.build, "bin", "dirtrel_simulate"), "--solution=" + ",".join(solutions),
-           "--labels=" + ",".join(labels), "--problem=" + PROBLEM, "--sweep=mu:0:0.5:0.001",
-           "--out=" + os.path.join(out, "sweep")]
-    r = subprocess.run(sim, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if r.returncode != 0:
-        sys.exit("failed: " + " ".join(sim) + "\n" + r.stdout)
-    with open(os.path.join(out, "sweep", "sweep.json")) as f:
-        boundary = {c["label"]: c["boundary"] for c in json.load(f)["curves"]}
+    boundary = sweep_boundaries(args.build, PROBLEM, solutions, labels,
+                                os.path.join(out, "sweep"))
 
     # The two kept plans side by side (Fig. 5) and their sweep plot.
     if chosen["dirtran"] is not None and chosen["dirtrel"] is not None:
         kept = [os.path.join(runs[chosen[m]]["dir"], m, "solution.json")
                 for m in ("dirtran", "dirtrel")]
-        sim = [sim[0], "--solution=" + ",".join(kept), "--labels=dirtran,dirtrel",
-               "--problem=" + PROBLEM, "--sweep=mu:0:0.5:0.001", "--compare",
-               "--out=" + os.path.join(out, "kept")]
-        r = subprocess.run(sim, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        if r.returncode != 0:
-            sys.exit("failed: " + " ".join(sim) + "\n" + r.stdout)
+        sweep_boundaries(args.build, PROBLEM, kept, ["dirtran", "dirtrel"],
+                         os.path.join(out, "kept"), extra=["--compare"])
 
     fmt = lambda v: "none" if v is None else f"{v:.3f}"
     print()

@@ -17,3 +17,17 @@ def solve(build, problem, out, flags=()):
         sys.exit("failed: " + " ".join(cmd) + "\n" + r.stdout)
     with open(os.path.join(out, "solution.json")) as f:
         return json.load(f)
+
+
+def sweep_boundaries(build, problem, solutions, labels, out, spec="mu:0:0.5:0.001",
+                     extra=()):
+    """Runs dirtrel_simulate --sweep over several plans in one run (identical plant, criterion
+    and grid) into `out`; returns {label: largest value up to which every run succeeds}."""
+    cmd = [os.path.join(build, "bin", "dirtrel_simulate"), "--solution=" + ",".join(solutions),
+           "--labels=" + ",".join(labels), "--problem=" + problem, "--sweep=" + spec,
+           "--out=" + out] + list(extra)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0:
+        sys.exit("failed: " + " ".join(cmd) + "\n" + r.stdout)
+    with open(os.path.join(out, "sweep.json")) as f:
+        return {c["label"]: c["boundary"] for c in json.load(f)["curves"]}

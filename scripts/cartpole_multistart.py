@@ -23,7 +23,7 @@ import math
 import os
 import sys
 
-from dirtrel_runs import ROOT, solve, sweep_boundaries
+from dirtrel_runs import ROOT, pumping_swings, solve, sweep_boundaries
 
 PROBLEM = os.path.join(ROOT, "data", "problems", "cartpole.yaml")
 SWINGS = [(1.0, 1.0), (1.0, 2.0), (2.0, 1.0), (2.0, 1.5), (2.0, 2.0)]
@@ -60,21 +60,6 @@ def swing_guess(path, N, T, a, k):
         "history": []}
     with open(path, "w") as f:
         json.dump(guess, f)
-
-
-def swings(solution):
-    """Pumping swings: reversals of the pole (sign changes of thetadot, ignoring
-    |thetadot| < 0.05 rad/s) while it is below the horizontal (cos theta > 0); the small
-    wobbles about the upright goal do not count."""
-    count, previous = 0, None
-    for r in solution["x"]:
-        if abs(r[3]) < 0.05:
-            continue
-        sign = math.copysign(1, r[3])
-        if previous is not None and sign != previous and math.cos(r[1]) > 0:
-            count += 1
-        previous = sign
-    return count
 
 
 def main():
@@ -138,10 +123,10 @@ def main():
         a, b = r["dirtran"], r["dirtrel"]
         mark = lambda m, s: ("" if s["converged"] else " (not converged)") + \
             (" **kept**" if chosen[m] == k else "")
-        print(f"| {r['name']} | {a['cost']['nominal']:.3f}{mark('dirtran', a)} | {swings(a)} | "
+        print(f"| {r['name']} | {a['cost']['nominal']:.3f}{mark('dirtran', a)} | {pumping_swings(a)} | "
               f"{fmt(boundary[f'dirtran{k}'])} | {b['cost']['total']:.3f} "
               f"({b['cost']['nominal']:.2f} + {b['cost']['robust']:.2f}){mark('dirtrel', b)} | "
-              f"{swings(b)} | {max(abs(u[0]) for u in b['u']):.2f} | "
+              f"{pumping_swings(b)} | {max(abs(u[0]) for u in b['u']):.2f} | "
               f"{fmt(boundary[f'dirtrel{k}'])} |")
     if chosen["dirtran"] is not None and chosen["dirtrel"] is not None:
         ta, tb = boundary[f"dirtran{chosen['dirtran']}"], boundary[f"dirtrel{chosen['dirtrel']}"]

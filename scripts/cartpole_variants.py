@@ -13,7 +13,7 @@ import argparse
 import os
 import sys
 
-from dirtrel_runs import ROOT, solve, sweep_boundaries
+from dirtrel_runs import ROOT, pumping_swings, solve, sweep_boundaries
 
 PROBLEM = os.path.join(ROOT, "data", "problems", "cartpole.yaml")
 LQR_R = ("  R: [[0.1]]                   # code; paper: R: [[1]]",
@@ -50,8 +50,8 @@ def main():
         base = f.read()
 
     print("| variant | DIRTRAN mu margin | DIRTREL mu margin | ratio | DIRTREL converged | "
-          "DIRTREL max abs(u) | l_W DIRTRAN | l_W DIRTREL |")
-    print("|---|---|---|---|---|---|---|---|")
+          "DIRTREL max abs(u) | l_W DIRTRAN | l_W DIRTREL | pumping swings DIRTRAN / DIRTREL |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for k, (name, edits, flags) in enumerate(VARIANTS):
         text = base
         for old, new in edits:
@@ -73,7 +73,8 @@ def main():
         fmt = lambda v: "none" if v is None else f"{v:.3f}"
         print(f"| {name} | {fmt(m['dirtran'])} | {fmt(m['dirtrel'])} | {ratio} | "
               f"{str(b['converged']).lower()} | {max(abs(u[0]) for u in b['u']):.2f} | "
-              f"{a['cost']['robust_algorithm1']:.1f} | {b['cost']['robust_algorithm1']:.1f} |",
+              f"{a['cost']['robust_algorithm1']:.1f} | {b['cost']['robust_algorithm1']:.1f} | "
+              f"{pumping_swings(a)} / {pumping_swings(b)} |",
               flush=True)
     return 0
 

@@ -1,5 +1,6 @@
 """Shared by the result scripts: run dirtrel_solve and read its solution.json."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -31,3 +32,18 @@ def sweep_boundaries(build, problem, solutions, labels, out, spec="mu:0:0.5:0.00
         sys.exit("failed: " + " ".join(cmd) + "\n" + r.stdout)
     with open(os.path.join(out, "sweep.json")) as f:
         return {c["label"]: c["boundary"] for c in json.load(f)["curves"]}
+
+
+def pumping_swings(solution, angle=1, rate=3):
+    """Pumping swings of a pole (states `angle`, `rate` of solution.json's x): reversals of the
+    rate (sign changes, ignoring |rate| < 0.05 rad/s) while the pole is below the horizontal
+    (cos angle > 0); the small wobbles about the upright goal do not count."""
+    count, previous = 0, None
+    for r in solution["x"]:
+        if abs(r[rate]) < 0.05:
+            continue
+        sign = math.copysign(1, r[rate])
+        if previous is not None and sign != previous and math.cos(r[angle]) > 0:
+            count += 1
+        previous = sign
+    return count

@@ -35,12 +35,17 @@ def main():
 
 def micro_benchmarks(build):
     """dirtrel_benchmark: the stride table, then ms per LM iteration (analytic against autodiff
-    lifted Jacobians) on the nx = 12 linear system at N = 61 and on the cart-pole at N = 101."""
+    lifted Jacobians) on the nx = 12 linear system at N = 61 and on the cart-pole at N = 101,
+    then the nx = 12 case again with SPARSE_SCHUR and with Eigen's sparse Cholesky."""
     tool = os.path.join(build, "bin", "dirtrel_benchmark")
     runs = [["--mode=stride"],
             ["--mode=iteration", "--problem=data/problems/linear12.yaml",
              "--knots=61"],
-            ["--mode=iteration", "--problem=data/problems/cartpole.yaml"]]
+            ["--mode=iteration", "--problem=data/problems/cartpole.yaml"],
+            ["--mode=iteration", "--problem=data/problems/linear12.yaml", "--knots=61",
+             "--linear_solver=schur"],
+            ["--mode=iteration", "--problem=data/problems/linear12.yaml", "--knots=61",
+             "--linear_solver=eigen"]]
     for flags in runs:
         print(flush=True)
         r = subprocess.run([tool] + flags, stdout=subprocess.PIPE, stderr=subprocess.PIPE,

@@ -177,8 +177,10 @@ int IterationMode() {
     for (int j = 0; j < warm.nu; ++j) vars.input(i)[j] = warm.u(i, j);
   }
   vars.set_h(warm.h);
-  std::printf("DIRTREL, %s, N = %d (nx %d, nu %d, nw %d): ms per LM iteration over %d iterations\n\n",
-              FLAGS_problem.c_str(), warm.N, warm.nx, warm.nu, warm.nw, FLAGS_iterations);
+  std::printf("DIRTREL, %s, N = %d (nx %d, nu %d, nw %d), linear solver %s: ms per LM iteration "
+              "over %d iterations\n\n",
+              FLAGS_problem.c_str(), warm.N, warm.nx, warm.nu, warm.nw,
+              FLAGS_linear_solver.c_str(), FLAGS_iterations);
   std::printf("| lifted Jacobians | iterations | total | Jacobian evaluation | residual evaluation | "
               "linear solve | other |\n|---|---|---|---|---|---|---|\n");
   IterationTiming rows[2];

@@ -22,7 +22,7 @@ import shutil
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from dirtrel_runs import ROOT, pumping_swings
 
 PAPER = {
     ("pendulum", "boundary"): "~1.1 (DIRTRAN), ~1.3 (DIRTREL)",
@@ -144,8 +144,9 @@ def main():
         cells = []
         for method in ("dirtran", "dirtrel"):
             _, s, _ = plans[(problem, method)]
+            swings = (f", {pumping_swings(s)} pumping swing(s)" if problem == "cartpole" else "")
             cells.append(f"T = {s['h'] * (s['N'] - 1):.3f} s, {at_limit(s, bounds[problem])}/"
-                         f"{s['N'] - 1} inputs at the limit"
+                         f"{s['N'] - 1} inputs at the limit{swings}"
                          + ("" if s["converged"] else f" (NOT converged: {s['status']})"))
         paper = ("DIRTRAN bang-bang at the limit; DIRTREL clear of it" if problem == "pendulum"
                  else "DIRTREL avoids saturating, takes one more swing")

@@ -3,6 +3,7 @@
 // natural scale: a quarter of a two-sided bound's range, 1 for a one-sided bound, r^2 for an
 // obstacle of radius r.
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 

@@ -37,7 +37,6 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
-#include "solver/tools/tool_main.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/json_writer.h"
 #include "solver/io/problem_file.h"
@@ -52,6 +51,7 @@
 #include "solver/simulation/plant_parameters.h"
 #include "solver/simulation/success_criterion.h"
 #include "solver/simulation/sweep_plot.h"
+#include "solver/tools/tool_main.h"
 
 DEFINE_string(solution, "",
               "solution.json to simulate; a comma-separated list simulates several (e.g. DIRTRAN "

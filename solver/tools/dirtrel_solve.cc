@@ -16,7 +16,6 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
-#include "solver/tools/tool_main.h"
 #include "solver/interrupt.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/plot.h"
@@ -26,6 +25,7 @@
 #include "solver/prepare_problem.h"
 #include "solver/solve.h"
 #include "solver/transcription/initial_guess.h"
+#include "solver/tools/tool_main.h"
 
 DEFINE_string(problem, "", "Problem file (YAML), e.g. data/problems/pendulum.yaml. Required.");
 DEFINE_string(method, "", "dirtran or dirtrel (default: the problem file's, else dirtran).");

@@ -2,6 +2,7 @@
 
 #include "solver/dynamics/linearization_cache.h"
 #include "solver/linalg/packed_symmetric.h"
+#include "solver/linalg/row_major.h"
 
 namespace dirtrel {
 
@@ -22,8 +23,7 @@ bool ClosedLoopDerivatives::Compute(const KnotLinearization& e, int nx, int nu, 
   valid = false;
   has_derivatives = false;
   if (!e.valid || (derivatives && !e.has_derivatives)) return false;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Map<const RowMajor> Z(e.Z.data(), nx, nz);
+  const Eigen::Map<const RowMajorMatrix> Z(e.Z.data(), nx, nz);
   A = Z.leftCols(nx);
   B = Z.middleCols(nx, nu);
   G = Z.rightCols(nw);
@@ -41,7 +41,7 @@ bool ClosedLoopDerivatives::Compute(const KnotLinearization& e, int nx, int nu, 
   dG.assign(ny, Eigen::MatrixXd(nx, nw));
   dK.resize(ny);
   dAcl.resize(ny);
-  const Eigen::Map<const RowMajor> dZ(e.dZ.data(), nx * nz, ny);
+  const Eigen::Map<const RowMajorMatrix> dZ(e.dZ.data(), nx * nz, ny);
   for (int m = 0; m < ny; ++m) {
     for (int i = 0; i < nx; ++i) {
       for (int k = 0; k < nz; ++k) {

@@ -25,6 +25,7 @@
 #include <ceres/jet.h>
 
 #include "dirtrel/robot_model.h"
+#include "solver/linalg/row_major.h"
 
 namespace dirtrel {
 
@@ -37,8 +38,6 @@ inline Scratch& ThreadScratch() {
   thread_local Scratch scratch;
   return scratch;
 }
-
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 template <typename T>
 struct Bridge;
@@ -78,7 +77,7 @@ struct Bridge<ceres::Jet<double, N>> {
                         s.jacobian.data())) {
       return false;
     }
-    const Eigen::Map<const RowMatrix> jac(s.jacobian.data(), nx, nz);
+    const Eigen::Map<const RowMajorMatrix> jac(s.jacobian.data(), nx, nz);
     const Eigen::Matrix<double, Eigen::Dynamic, N> out = jac * lanes;
     for (int i = 0; i < nx; ++i) {
       xdot[i].a = s.f[i];
@@ -125,11 +124,11 @@ struct Bridge<ceres::Jet<ceres::Jet<double, M>, N>> {
                        s.jacobian.data(), s.hessian.data())) {
       return false;
     }
-    const Eigen::Map<const RowMatrix> jac(s.jacobian.data(), nx, nz);
+    const Eigen::Map<const RowMajorMatrix> jac(s.jacobian.data(), nx, nz);
     const Eigen::Matrix<double, Eigen::Dynamic, M> jd = jac * d;  // nx x M
     const Eigen::Matrix<double, Eigen::Dynamic, N> jb = jac * b;  // nx x N
     for (int i = 0; i < nx; ++i) {
-      const Eigen::Map<const RowMatrix> hi(s.hessian.data() + static_cast<size_t>(i) * nz * nz,
+      const Eigen::Map<const RowMajorMatrix> hi(s.hessian.data() + static_cast<size_t>(i) * nz * nz,
                                            nz, nz);
       const Eigen::Matrix<double, N, M> hbd = b.transpose() * hi * d;  // H_i[b_k, d_m]
       xdot[i].a.a = s.f[i];

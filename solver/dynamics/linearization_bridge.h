@@ -12,6 +12,7 @@
 #include <ceres/jet.h>
 
 #include "solver/dynamics/linearization_cache.h"
+#include "solver/linalg/row_major.h"
 
 namespace dirtrel {
 
@@ -29,7 +30,7 @@ struct Fill<double> {
                   const double& h, MatrixT<double>* Z) {
     const KnotLinearization& e = cache.Lookup(knot, x, u, h, false);
     if (!e.valid) return false;
-    *Z = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    *Z = Eigen::Map<const RowMajorMatrix>(
         e.Z.data(), cache.nx(), cache.nz());
     return true;
   }
@@ -56,8 +57,7 @@ struct Fill<ceres::Jet<double, N>> {
     lanes.row(ny - 1) = h.v.transpose();
     const KnotLinearization& e = cache.Lookup(knot, xv.data(), uv.data(), h.a, true);
     if (!e.valid) return false;
-    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    const Eigen::Map<const RowMajor> dZ(e.dZ.data(), nx * nz, ny);
+    const Eigen::Map<const RowMajorMatrix> dZ(e.dZ.data(), nx * nz, ny);
     const Eigen::Matrix<double, Eigen::Dynamic, N> d = dZ * lanes;  // (nx*nz) x N
     Z->resize(nx, nz);
     for (int i = 0; i < nx; ++i) {

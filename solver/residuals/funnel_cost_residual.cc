@@ -27,18 +27,16 @@ bool FunnelCostCostFunction::Evaluate(double const* const* p, double* residual,
                                       double** jac) const {
   const int nx = cache_->nx(), nu = cache_->nu(), ny = cache_->ny();
   const int c = columns_, rows = (nx + nu) * c, np = PackedSize(nx);
-  const bool want_y = jac && (jac[0] || jac[1] || jac[2]);
-  const ClosedLoopDerivatives& cl =
-      cache_->LookupClosedLoop(knot_, p[0], p[1], p[2][0], p[3], R_, want_y);
+  const bool want_y = WantsYJacobian(jac);
+  const ClosedLoopDerivatives& cl = BlockClosedLoop(*cache_, knot_, p, R_, want_y);
   if (!cl.valid) return false;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Map<const RowMajor> S(p[4], nx, c);
-  RowMajor r(nx + nu, c);
+  const Eigen::Map<const RowMajorMatrix> S(p[4], nx, c);
+  RowMajorMatrix r(nx + nu, c);
   r.topRows(nx) = scale_ * sqrt_Ql_ * S;
   r.bottomRows(nu) = scale_ * sqrt_Rl_ * cl.K * S;
-  Eigen::Map<RowMajor>(residual, nx + nu, c) = r;
+  Eigen::Map<RowMajorMatrix>(residual, nx + nu, c) = r;
   if (!jac) return true;
-  RowMajor d = RowMajor::Zero(nx + nu, c);
+  RowMajorMatrix d = RowMajorMatrix::Zero(nx + nu, c);
   if (want_y) {
     for (int m = 0; m < ny; ++m) {
       const YDirection dir = YDirectionOf(m, nx, nu);

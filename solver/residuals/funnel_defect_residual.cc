@@ -23,20 +23,18 @@ bool FunnelDefectCostFunction::Evaluate(double const* const* p, double* residual
                                         double** jac) const {
   const int nx = cache_->nx(), nu = cache_->nu(), nw = cache_->nw(), ny = cache_->ny();
   const int c = columns_, n = nx * c, np = PackedSize(nx);
-  const bool want_y = jac && (jac[0] || jac[1] || jac[2]);
-  const ClosedLoopDerivatives& cl =
-      cache_->LookupClosedLoop(knot_, p[0], p[1], p[2][0], p[3], R_, want_y);
+  const bool want_y = WantsYJacobian(jac);
+  const ClosedLoopDerivatives& cl = BlockClosedLoop(*cache_, knot_, p, R_, want_y);
   if (!cl.valid) return false;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Map<const RowMajor> S(p[4], nx, c);
-  const Eigen::Map<const RowMajor> S_next(p[5], nx, c);
+  const Eigen::Map<const RowMajorMatrix> S(p[4], nx, c);
+  const Eigen::Map<const RowMajorMatrix> S_next(p[5], nx, c);
   const Eigen::MatrixXd V = cl.Acl * S;  // nx x c
-  RowMajor r = S_next - V;
+  RowMajorMatrix r = S_next - V;
   r.rightCols(nw) -= cl.G * sqrt_D_;
-  Eigen::Map<RowMajor>(residual, nx, c) = r;
+  Eigen::Map<RowMajorMatrix>(residual, nx, c) = r;
   if (!jac) return true;
   if (want_y) {
-    RowMajor d(nx, c);
+    RowMajorMatrix d(nx, c);
     for (int m = 0; m < ny; ++m) {
       const YDirection dir = YDirectionOf(m, nx, nu);
       if (!jac[dir.block]) continue;
@@ -49,7 +47,7 @@ bool FunnelDefectCostFunction::Evaluate(double const* const* p, double* residual
   if (jac[3]) {
     const Eigen::MatrixXd BW = cl.B * cl.W;  // nx x nx
     const auto packed = PackedIndices(nx);
-    RowMajor d(nx, c);
+    RowMajorMatrix d(nx, c);
     for (int q = 0; q < np; ++q) {
       const int a = packed[q].first, b = packed[q].second;
       d = BW.col(a) * V.row(b);

@@ -17,9 +17,8 @@ RiccatiDefectCostFunction::RiccatiDefectCostFunction(
 bool RiccatiDefectCostFunction::Evaluate(double const* const* p, double* residual,
                                          double** jac) const {
   const int nx = cache_->nx(), nu = cache_->nu(), ny = cache_->ny(), np = PackedSize(nx);
-  const bool want_y = jac && (jac[0] || jac[1] || jac[2]);
-  const ClosedLoopDerivatives& cl =
-      cache_->LookupClosedLoop(knot_, p[0], p[1], p[2][0], p[3], R_, want_y);
+  const bool want_y = WantsYJacobian(jac);
+  const ClosedLoopDerivatives& cl = BlockClosedLoop(*cache_, knot_, p, R_, want_y);
   if (!cl.valid) return false;
   const Eigen::MatrixXd predicted =
       Q_ + cl.K.transpose() * R_ * cl.K + cl.Acl.transpose() * cl.P * cl.Acl;

@@ -28,12 +28,10 @@ bool RobustInputBoundCostFunction::Evaluate(double const* const* p, double* resi
                                             double** jac) const {
   const int nx = cache_->nx(), nu = cache_->nu(), ny = cache_->ny(), c = columns_;
   const int np = PackedSize(nx), rows = num_residuals();
-  const bool want_y = jac && (jac[0] || jac[1] || jac[2]);
-  const ClosedLoopDerivatives& cl =
-      cache_->LookupClosedLoop(knot_, p[0], p[1], p[2][0], p[3], R_, want_y);
+  const bool want_y = WantsYJacobian(jac);
+  const ClosedLoopDerivatives& cl = BlockClosedLoop(*cache_, knot_, p, R_, want_y);
   if (!cl.valid) return false;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Map<const RowMajor> S(p[4], nx, c);
+  const Eigen::Map<const RowMajorMatrix> S(p[4], nx, c);
   const Eigen::MatrixXd F = cl.K * S;  // nu x c
   const double* u = p[1];
   const bool paper = rule_ == RobustRule::kPaper;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "solver/linalg/packed_symmetric.h"
+#include "solver/linalg/row_major.h"
 
 namespace dirtrel {
 
@@ -35,11 +36,11 @@ class FunnelVariables {
 
   Eigen::MatrixXd PMatrix(int i) const { return UnpackSymmetric<double>(P(i), nx_); }
   Eigen::MatrixXd SMatrix(int i) const {
-    return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    return Eigen::Map<const RowMajorMatrix>(
         S(i), nx_, columns_);
   }
   void SetS(int i, const Eigen::MatrixXd& s) {
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    Eigen::Map<RowMajorMatrix>(
         S(i), nx_, columns_) = s;
   }
 

@@ -14,6 +14,7 @@
 
 #include "solver/dynamics/closed_loop_derivatives.h"
 #include "solver/dynamics/linearization.h"
+#include "solver/linalg/row_major.h"
 #include "solver/lqr/tvlqr.h"
 #include "tests/support/lifted_fixture.h"
 
@@ -21,7 +22,6 @@ namespace dirtrel {
 namespace {
 
 using testing::LoadPlugin;
-using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Case {
   std::string robot;
@@ -134,24 +134,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"cartpole", Integrator::kMidpoint}, Case{"cartpole", Integrator::kRk4}),
     CaseName);
 
-// A linear system with every matrix dense and non-trivial.
-struct LinearSystem {
-  Eigen::MatrixXd A, B, G;
-};
-LinearSystem ChosenLinearSystem() {
-  LinearSystem s;
-  s.A.resize(3, 3);
-  s.A << 0.2, 1.0, -0.4, -1.5, -0.3, 0.7, 0.6, -0.8, 0.1;
-  s.B.resize(3, 2);
-  s.B << 0.5, -0.2, 1.0, 0.3, -0.7, 0.9;
-  s.G.resize(3, 2);
-  s.G << 0.1, 0.4, -0.6, 0.2, 0.3, -1.1;
-  return s;
-}
-
 TEST(LinearizationCacheLinearTest, MidpointEqualsClosedFormAndItsDerivative) {
-  const LinearSystem sys = ChosenLinearSystem();
-  auto robot = testing::LinearPlugin(sys.A, sys.B, sys.G);
+  // The fixture's linear system: every matrix dense and non-trivial.
+  const testing::LiftedCase sys = testing::LinearLiftedCase(1);
+  const auto& robot = sys.robot;
   const int nx = 3, nu = 2, nw = 2, nz = nx + nu + nw, ny = nx + nu + 1;
   const double h = 0.05;
   const Eigen::Vector3d x(0.4, -1.2, 0.8);
@@ -159,7 +145,7 @@ TEST(LinearizationCacheLinearTest, MidpointEqualsClosedFormAndItsDerivative) {
   KnotLinearization e;
   ASSERT_TRUE(LinearizationCache::Compute(*robot, Integrator::kMidpoint, x.data(), u.data(), h,
                                           true, &e));
-  const testing::MidpointLinear cf = testing::ClosedFormMidpoint(sys.A, sys.B, sys.G, h);
+  const testing::MidpointLinear cf = testing::ClosedFormMidpoint(sys.A_c, sys.B_c, sys.G_c, h);
   const Eigen::MatrixXd Z = ZOf(e, nx, nz);
   // Entries O(1), a handful of floating-point operations each: 1e-14 absolute.
   EXPECT_LE((Z.leftCols(nx) - cf.A).cwiseAbs().maxCoeff(), 1e-14);

@@ -11,16 +11,10 @@ FunnelCostCostFunction::FunnelCostCostFunction(std::shared_ptr<const Linearizati
                                                int knot, Eigen::MatrixXd R,
                                                Eigen::MatrixXd sqrt_Ql, Eigen::MatrixXd sqrt_Rl,
                                                int columns, double weight)
-    : cache_(std::move(cache)),
-      knot_(knot),
-      R_(std::move(R)),
-      sqrt_Ql_(std::move(sqrt_Ql)),
-      sqrt_Rl_(std::move(sqrt_Rl)),
-      columns_(columns),
-      scale_(std::sqrt(2.0 * weight)) {
-  const int nx = cache_->nx();
-  set_num_residuals((nx + cache_->nu()) * columns_);
-  *mutable_parameter_block_sizes() = {nx, cache_->nu(), 1, PackedSize(nx), nx * columns_};
+    : FunnelCostResidual(std::move(cache), knot, std::move(R), std::move(sqrt_Ql),
+                         std::move(sqrt_Rl), columns, weight) {
+  *mutable_parameter_block_sizes() = ParameterBlockSizes();
+  set_num_residuals(NumResiduals());
 }
 
 bool FunnelCostCostFunction::Evaluate(double const* const* p, double* residual,

@@ -57,7 +57,7 @@ class FunnelCostResidual {
     return true;
   }
 
- private:
+ protected:  // shared with FunnelCostCostFunction below, which derives from this functor
   const std::shared_ptr<const LinearizationCache> cache_;
   const int knot_;
   const Eigen::MatrixXd R_, sqrt_Ql_, sqrt_Rl_;
@@ -69,19 +69,12 @@ class FunnelCostResidual {
 //   d r / d S_i = s [Q^l^1/2 (x) I_c ; (R^l^1/2 K) (x) I_c]
 //   y or P direction:  d r = s [0 ; R^l^1/2 dK S]
 // Agrees with the autodiffed functor above to rounding (tests/funnel_cost_residual_test.cc).
-class FunnelCostCostFunction final : public ceres::CostFunction {
+class FunnelCostCostFunction final : public ceres::CostFunction, private FunnelCostResidual {
  public:
   FunnelCostCostFunction(std::shared_ptr<const LinearizationCache> cache, int knot,
                          Eigen::MatrixXd R, Eigen::MatrixXd sqrt_Ql, Eigen::MatrixXd sqrt_Rl,
                          int columns, double weight);
   bool Evaluate(double const* const* p, double* residual, double** jacobians) const override;
-
- private:
-  const std::shared_ptr<const LinearizationCache> cache_;
-  const int knot_;
-  const Eigen::MatrixXd R_, sqrt_Ql_, sqrt_Rl_;
-  const int columns_;
-  const double scale_;
 };
 
 }  // namespace dirtrel

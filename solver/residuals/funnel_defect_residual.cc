@@ -8,15 +8,9 @@ namespace dirtrel {
 FunnelDefectCostFunction::FunnelDefectCostFunction(
     std::shared_ptr<const LinearizationCache> cache, int knot, Eigen::MatrixXd R,
     Eigen::MatrixXd sqrt_D, int columns)
-    : cache_(std::move(cache)),
-      knot_(knot),
-      R_(std::move(R)),
-      sqrt_D_(std::move(sqrt_D)),
-      columns_(columns) {
-  const int nx = cache_->nx();
-  set_num_residuals(nx * columns_);
-  *mutable_parameter_block_sizes() = {nx, cache_->nu(), 1, PackedSize(nx), nx * columns_,
-                                      nx * columns_};
+    : FunnelDefectResidual(std::move(cache), knot, std::move(R), std::move(sqrt_D), columns) {
+  *mutable_parameter_block_sizes() = ParameterBlockSizes();
+  set_num_residuals(NumResiduals());
 }
 
 bool FunnelDefectCostFunction::Evaluate(double const* const* p, double* residual,

@@ -53,7 +53,7 @@ class FunnelDefectResidual {
     return true;
   }
 
- private:
+ protected:  // shared with FunnelDefectCostFunction below, which derives from this functor
   const std::shared_ptr<const LinearizationCache> cache_;
   const int knot_;
   const Eigen::MatrixXd R_, sqrt_D_;
@@ -65,17 +65,11 @@ class FunnelDefectResidual {
 //   y direction m:       d c = -dAcl_m S - [0, dG_m D^1/2]
 //   P direction (a, b):  d c = B dK S = (BW)_a (Acl S)_b + (BW)_b (Acl S)_a
 // Agrees with the autodiffed functor above to rounding (tests/funnel_defect_residual_test.cc).
-class FunnelDefectCostFunction final : public ceres::CostFunction {
+class FunnelDefectCostFunction final : public ceres::CostFunction, private FunnelDefectResidual {
  public:
   FunnelDefectCostFunction(std::shared_ptr<const LinearizationCache> cache, int knot,
                            Eigen::MatrixXd R, Eigen::MatrixXd sqrt_D, int columns);
   bool Evaluate(double const* const* p, double* residual, double** jacobians) const override;
-
- private:
-  const std::shared_ptr<const LinearizationCache> cache_;
-  const int knot_;
-  const Eigen::MatrixXd R_, sqrt_D_;
-  const int columns_;
 };
 
 }  // namespace dirtrel

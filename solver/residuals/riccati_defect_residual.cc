@@ -8,10 +8,9 @@ namespace dirtrel {
 RiccatiDefectCostFunction::RiccatiDefectCostFunction(
     std::shared_ptr<const LinearizationCache> cache, int knot, Eigen::MatrixXd Q,
     Eigen::MatrixXd R)
-    : cache_(std::move(cache)), knot_(knot), Q_(std::move(Q)), R_(std::move(R)) {
-  const int nx = cache_->nx(), np = PackedSize(nx);
-  set_num_residuals(np);
-  *mutable_parameter_block_sizes() = {nx, cache_->nu(), 1, np, np};
+    : RiccatiDefectResidual(std::move(cache), knot, std::move(Q), std::move(R)) {
+  *mutable_parameter_block_sizes() = ParameterBlockSizes();
+  set_num_residuals(NumResiduals());
 }
 
 bool RiccatiDefectCostFunction::Evaluate(double const* const* p, double* residual,

@@ -44,7 +44,7 @@ class RiccatiDefectResidual {
     return true;
   }
 
- private:
+ protected:  // shared with RiccatiDefectCostFunction below, which derives from this functor
   const std::shared_ptr<const LinearizationCache> cache_;
   const int knot_;
   const Eigen::MatrixXd Q_, R_;
@@ -54,16 +54,11 @@ class RiccatiDefectResidual {
 // Q + K'RK + (A - BK)' P (A - BK), so by the envelope theorem its derivative drops out:
 //   d pred = dAcl0' P Acl + Acl' P dAcl0 + Acl' dP Acl,   dAcl0 = dA - dB K.
 // Agrees with the autodiffed functor above to rounding (tests/riccati_defect_residual_test.cc).
-class RiccatiDefectCostFunction final : public ceres::CostFunction {
+class RiccatiDefectCostFunction final : public ceres::CostFunction, private RiccatiDefectResidual {
  public:
   RiccatiDefectCostFunction(std::shared_ptr<const LinearizationCache> cache, int knot,
                             Eigen::MatrixXd Q, Eigen::MatrixXd R);
   bool Evaluate(double const* const* p, double* residual, double** jacobians) const override;
-
- private:
-  const std::shared_ptr<const LinearizationCache> cache_;
-  const int knot_;
-  const Eigen::MatrixXd Q_, R_;
 };
 
 }  // namespace dirtrel

@@ -12,16 +12,9 @@ namespace dirtrel {
 RobustInputBoundCostFunction::RobustInputBoundCostFunction(
     std::shared_ptr<const LinearizationCache> cache, int knot, Eigen::MatrixXd R,
     const Bounds& bounds, RobustRule rule, int columns, double eps)
-    : cache_(std::move(cache)),
-      knot_(knot),
-      R_(std::move(R)),
-      terms_(FiniteBoundTerms(bounds.lower, bounds.upper)),
-      rule_(rule),
-      columns_(columns),
-      eps_(eps) {
-  const int nx = cache_->nx(), nu = cache_->nu();
-  set_num_residuals(int(terms_.size()) * (rule_ == RobustRule::kPaper ? 2 * nu : 1));
-  *mutable_parameter_block_sizes() = {nx, nu, 1, PackedSize(nx), nx * columns_};
+    : RobustInputBoundResidual(std::move(cache), knot, std::move(R), bounds, rule, columns, eps) {
+  *mutable_parameter_block_sizes() = ParameterBlockSizes();
+  set_num_residuals(NumResiduals());
 }
 
 bool RobustInputBoundCostFunction::Evaluate(double const* const* p, double* residual,

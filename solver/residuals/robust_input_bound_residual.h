@@ -71,7 +71,7 @@ class RobustInputBoundResidual {
     return true;
   }
 
- private:
+ protected:  // shared with RobustInputBoundCostFunction below, which derives from this functor
   const std::shared_ptr<const LinearizationCache> cache_;
   const int knot_;
   const Eigen::MatrixXd R_;
@@ -87,21 +87,13 @@ class RobustInputBoundResidual {
 //             (Daleckii-Krein, regularized_sqrtm.h)
 //   support:  d snorm(F_j) = F_j . dF_j / sqrt(|F_j|^2 + eps^2)
 // Agrees with the autodiffed functor above to rounding (tests/robust_input_bound_residual_test.cc).
-class RobustInputBoundCostFunction final : public ceres::CostFunction {
+class RobustInputBoundCostFunction final : public ceres::CostFunction,
+                                           private RobustInputBoundResidual {
  public:
   RobustInputBoundCostFunction(std::shared_ptr<const LinearizationCache> cache, int knot,
                                Eigen::MatrixXd R, const Bounds& bounds, RobustRule rule,
                                int columns, double eps = kFunnelSpreadEpsilon);
   bool Evaluate(double const* const* p, double* residual, double** jacobians) const override;
-
- private:
-  const std::shared_ptr<const LinearizationCache> cache_;
-  const int knot_;
-  const Eigen::MatrixXd R_;
-  const std::vector<BoundTerm> terms_;
-  const RobustRule rule_;
-  const int columns_;
-  const double eps_;
 };
 
 }  // namespace dirtrel

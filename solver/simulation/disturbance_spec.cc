@@ -1,12 +1,11 @@
 #include "solver/simulation/disturbance_spec.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <random>
 #include <vector>
 
 #include "solver/error.h"
+#include "solver/io/parse_number.h"
 
 namespace dirtrel {
 namespace {
@@ -24,10 +23,8 @@ Eigen::VectorXd ParseNumbers(const std::string& list, const std::string& what,
   while (true) {
     const size_t comma = list.find(',', start);
     const std::string item = list.substr(start, comma == std::string::npos ? comma : comma - start);
-    char* rest = nullptr;
-    errno = 0;
-    const double v = std::strtod(item.c_str(), &rest);
-    if (item.empty() || *rest != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    double v = 0.0;
+    if (!ParseWholeNumber(item, &v) || !std::isfinite(v)) {
       throw InputError(Usage(what, text) + "; '" + item + "' is not a number");
     }
     values.push_back(v);

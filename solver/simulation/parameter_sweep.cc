@@ -1,11 +1,11 @@
 #include "solver/simulation/parameter_sweep.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "solver/error.h"
+#include "solver/io/parse_number.h"
 
 namespace dirtrel {
 namespace {
@@ -17,11 +17,7 @@ double Round12(double v) {
 }
 
 bool ParseNumber(const std::string& text, double* out) {
-  if (text.empty()) return false;
-  char* rest = nullptr;
-  errno = 0;
-  *out = std::strtod(text.c_str(), &rest);
-  return *rest == '\0' && errno != ERANGE && std::isfinite(*out);
+  return ParseWholeNumber(text, out) && std::isfinite(*out);
 }
 
 }  // namespace

@@ -1,11 +1,10 @@
 #include "solver/simulation/plant_parameters.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "solver/error.h"
+#include "solver/io/parse_number.h"
 
 namespace dirtrel {
 namespace {
@@ -48,10 +47,8 @@ ParameterAssignments ParseParameterAssignments(const std::string& text, const st
     }
     const std::string name = Trim(item.substr(0, eq));
     const std::string value_text = Trim(item.substr(eq + 1));
-    char* rest = nullptr;
-    errno = 0;
-    const double value = std::strtod(value_text.c_str(), &rest);
-    if (value_text.empty() || *rest != '\0' || errno == ERANGE || !std::isfinite(value)) {
+    double value = 0.0;
+    if (!ParseWholeNumber(value_text, &value) || !std::isfinite(value)) {
       throw InputError(what + ": the value of '" + name + "' is '" + value_text +
                        "', not a finite number");
     }

@@ -21,7 +21,6 @@
 // error); 2 bad input (unreadable solution or problem file, unknown parameter, malformed
 // flag, a missing plugin).
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -39,6 +38,7 @@
 #include "solver/error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/json_writer.h"
+#include "solver/io/parse_number.h"
 #include "solver/io/problem_file.h"
 #include "solver/io/solution_json.h"
 #include "solver/simulation/closed_loop_output.h"
@@ -112,10 +112,8 @@ std::vector<std::string> SplitList(const std::string& text) {
 }
 
 double ParseDouble(const std::string& text, const std::string& what) {
-  char* rest = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &rest);
-  if (text.empty() || *rest != '\0' || errno == ERANGE || std::isnan(v)) {
+  double v = 0.0;
+  if (!dirtrel::ParseWholeNumber(text, &v)) {
     throw InputError(what + ": '" + text + "' is not a number");
   }
   return v;

@@ -61,6 +61,16 @@ const char* ToString(InequalityMethod method) {
   return "unknown";
 }
 
+const char* ToString(InnerSolver solver) {
+  switch (solver) {
+    case InnerSolver::kProjected:
+      return "projected";
+    case InnerSolver::kCeres:
+      return "ceres";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // Finds `name` among the ToString names of `values`.
@@ -94,6 +104,11 @@ bool ParseRobustRule(const std::string& name, RobustRule* out) {
 
 bool ParseInequalityMethod(const std::string& name, InequalityMethod* out) {
   const InequalityMethod values[] = {InequalityMethod::kPenalty, InequalityMethod::kBarrier};
+  return ParseEnum(name, values, out);
+}
+
+bool ParseInnerSolver(const std::string& name, InnerSolver* out) {
+  const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres};
   return ParseEnum(name, values, out);
 }
 

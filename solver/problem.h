@@ -23,16 +23,22 @@ enum class Method { kDirtran, kDirtrel };
 enum class RobustRule { kPaper, kSupport };
 // How inequality constraints enter the least-squares problem (DESIGN section 4).
 enum class InequalityMethod { kPenalty, kBarrier };
+// DIRTREL's inner solver: `ceres` (default) is ceres::Solve's LM with the Riccati and funnel
+// defects penalised like every other equality; `projected` is SolveProjectedLm, with P and S
+// restored by the exact recursions after every step and those defects held exactly.
+enum class InnerSolver { kProjected, kCeres };
 
 const char* ToString(Integrator integrator);
 const char* ToString(Method method);
 const char* ToString(RobustRule rule);
 const char* ToString(InequalityMethod method);
+const char* ToString(InnerSolver solver);
 // Parse a name; return false if unknown.
 bool ParseIntegrator(const std::string& name, Integrator* out);
 bool ParseMethod(const std::string& name, Method* out);
 bool ParseRobustRule(const std::string& name, RobustRule* out);
 bool ParseInequalityMethod(const std::string& name, InequalityMethod* out);
+bool ParseInnerSolver(const std::string& name, InnerSolver* out);
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -121,6 +127,7 @@ struct SolverSettings {
   // Jacobians of the matrix algebra on top of the Jet-derived linearisation (fast), or
   // DynamicAutoDiffCostFunction through the whole block (the reference).
   bool analytic_lifted_jacobians = true;
+  InnerSolver dirtrel_inner_solver = InnerSolver::kCeres;
 };
 
 struct Problem {

@@ -42,6 +42,19 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
   // exact recursions): no feasibility phase.
   al.feasibility_phase = false;
   al.initial_rho = problem.solver.dirtrel_initial_rho;
+  if (problem.solver.dirtrel_inner_solver == InnerSolver::kProjected) {
+    // P and S become functions of the nominal trajectory: after every LM step the exact
+    // recursions rewrite them, and their defects are the step's linear constraints
+    // (projected_levenberg_marquardt.h) instead of penalties.
+    al.projected_residuals = d->penalized->SetProjected(d->lifted_defects);
+    al.projection = [&problem, &robot, vars, &d] {
+      return ProjectLiftedVariables(problem, *robot, *vars, &d->funnel);
+    };
+    for (int i = 0; i < vars->N(); ++i) {
+      al.projected_blocks.push_back(d->funnel.P(i));
+      al.projected_blocks.push_back(d->funnel.S(i));
+    }
+  }
   DirtrelRun run;
   run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);
   run.nominal = d->penalized->Objective("nominal");

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 
+#include "solver/constraints/projected_levenberg_marquardt.h"
 #include "solver/interrupt.h"
 
 namespace dirtrel {
@@ -116,21 +118,47 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   }
 
   double last_violation = std::numeric_limits<double>::infinity();
+  ProjectedLmOptions projected_options;
+  projected_options.function_tolerance = options.function_tolerance;
+  projected_options.parameter_tolerance = options.parameter_tolerance;
+  projected_options.threads = options.threads;
+  projected_options.projected_blocks = options.projected_blocks;
+  projected_options.projected_residuals = options.projected_residuals;
+  projected_options.stop_requested = [] { return StopRequested(); };
+
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     solver_options.max_num_iterations =
         last_violation <= 10 * options.tolerance
             ? options.max_inner_iterations
             : std::min(options.max_inner_iterations, options.inexact_inner_iterations);
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver_options, &problem, &summary);
-    const int inner = summary.num_successful_steps + summary.num_unsuccessful_steps;
+    int inner = 0;
+    bool inner_converged = false;
+    std::string failure;
+    if (options.projection) {
+      projected_options.max_iterations = solver_options.max_num_iterations;
+      const ProjectedLmSummary summary =
+          SolveProjectedLm(&problem, options.projection, projected_options);
+      inner = summary.iterations();
+      if (options.ceres_progress) {
+        std::printf("  projected LM: %s after %d successful / %d unsuccessful steps, F %.9e -> %.9e\n",
+                    summary.message.c_str(), summary.successful_steps,
+                    summary.unsuccessful_steps, summary.initial_cost, summary.final_cost);
+      }
+      inner_converged = summary.converged;
+      if (summary.failed && inner == 0) failure = summary.message;
+    } else {
+      ceres::Solver::Summary summary;
+      ceres::Solve(solver_options, &problem, &summary);
+      inner = summary.num_successful_steps + summary.num_unsuccessful_steps;
+      inner_converged = summary.termination_type == ceres::CONVERGENCE;
+      if (summary.termination_type == ceres::FAILURE && inner == 0) failure = summary.message;
+    }
     result.inner_iterations += inner;
     result.outer_iterations = outer;
-    if (summary.termination_type == ceres::FAILURE && inner == 0) {
-      result.status = "failed: " + summary.message;
+    if (!failure.empty()) {
+      result.status = "failed: " + failure;
       break;
     }
-    const bool inner_converged = summary.termination_type == ceres::CONVERGENCE;
 
     const ViolationReport v = pp->Violation();
     const double objective = pp->Objective();

@@ -59,6 +59,12 @@ struct AugmentedLagrangianOptions {
   double barrier_mu_factor = 0.1;
   double barrier_mu_min = 1e-7;
   bool ceres_progress = false;  // Ceres' own per-iteration lines on stdout
+  // Non-empty: every inner solve is SolveProjectedLm (projected_levenberg_marquardt.h) with
+  // this projection, instead of ceres::Solve. It must restore the problem's projected
+  // constraint blocks (PenalizedProblem::SetProjected) to c = 0 from the other variables.
+  std::function<bool()> projection;
+  std::vector<const double*> projected_blocks;  // the parameter blocks `projection` rewrites
+  std::vector<ceres::ResidualBlockId> projected_residuals;  // PenalizedProblem::SetProjected's
   // Inner (LM) tolerances.
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-12;

@@ -20,6 +20,10 @@ struct ConstraintBlock {
   double rho = 10.0;           // this block's penalty weight (the outer loop grows it where
                                // the violation does not fall)
   std::vector<double> delta;   // barrier scales, one per component (inequalities)
+  // Restored to c = 0 by the inner solver's projection after every step (DIRTREL's Riccati
+  // and funnel defects, projected_levenberg_marquardt.h): a fixed weight rho, lambda = 0, and
+  // the outer loop's penalty and multiplier updates leave it alone.
+  bool projected = false;
   std::function<bool(double* values)> evaluate;  // c or g, `size` values
 };
 

@@ -119,6 +119,7 @@ void PenalizedProblem::UpdateMultipliers() {
   std::vector<double> v;
   const bool barrier = state_->inequality_mode == InequalityMode::kBarrier;
   for (auto& block : constraints_) {
+    if (block->projected) continue;
     if (barrier && block->kind == ConstraintKind::kInequality) continue;  // barriers have none
     v.resize(block->size);
     if (!block->evaluate(v.data())) continue;
@@ -133,13 +134,29 @@ void PenalizedProblem::UpdateMultipliers() {
 }
 
 void PenalizedProblem::SetPenalty(double rho) {
-  for (auto& block : constraints_) block->rho = rho;
+  for (auto& block : constraints_) {
+    if (!block->projected) block->rho = rho;
+  }
+}
+
+std::vector<ceres::ResidualBlockId> PenalizedProblem::SetProjected(
+    const std::vector<int>& blocks) {
+  std::vector<ceres::ResidualBlockId> ids;
+  for (int k : blocks) {
+    ConstraintBlock& b = *constraints_.at(size_t(k));
+    b.projected = true;
+    b.rho = 1.0;
+    std::fill(b.lambda.begin(), b.lambda.end(), 0.0);
+    ids.push_back(constraint_ids_.at(size_t(k)));
+  }
+  return ids;
 }
 
 void PenalizedProblem::GrowPenalty(double factor, double threshold, double max_rho) {
   const bool barrier = state_->inequality_mode == InequalityMode::kBarrier;
   std::vector<double> v;
   for (auto& block : constraints_) {
+    if (block->projected) continue;
     if (threshold < 0.0) {
       block->rho = std::min(max_rho, block->rho * factor);
       continue;
@@ -161,12 +178,16 @@ void PenalizedProblem::GrowPenalty(double factor, double threshold, double max_r
 
 double PenalizedProblem::MaxPenalty() const {
   double m = 0.0;
-  for (const auto& block : constraints_) m = std::max(m, block->rho);
+  for (const auto& block : constraints_) {
+    if (!block->projected) m = std::max(m, block->rho);
+  }
   return m;
 }
 
 void PenalizedProblem::ResetMultipliers() {
-  for (auto& block : constraints_) std::fill(block->lambda.begin(), block->lambda.end(), 0.0);
+  for (auto& block : constraints_) {
+    if (!block->projected) std::fill(block->lambda.begin(), block->lambda.end(), 0.0);
+  }
 }
 
 bool PenalizedProblem::EstimateEqualityMultipliers() {
@@ -232,8 +253,10 @@ bool PenalizedProblem::EstimateEqualityMultipliers() {
   }
   // grad f + J_c' lambda = 0 with J_c = J / sqrt(rho) per block: lambda = sqrt(rho) mu.
   int row = 0;
+  // Projected blocks take part in the fit (their rows explain part of grad f) but keep
+  // lambda = 0: the projection, not a multiplier, holds them at c = 0.
   for (auto& b : equalities) {
-    const double s = std::sqrt(b->rho);
+    const double s = b->projected ? 0.0 : std::sqrt(b->rho);
     for (double& l : b->lambda) l = s * mu[row++];
   }
   return true;

@@ -96,7 +96,7 @@ class PenalizedProblem {
   // lambda += rho c (equalities); lambda = max(0, lambda - rho g) (inequalities), with each
   // block's rho.
   void UpdateMultipliers();
-  // Every block's penalty weight.
+  // Every block's penalty weight (projected blocks keep theirs; so below).
   void SetPenalty(double rho);
   // Multiplies the penalty weight of every block whose violation exceeds `threshold` by
   // `factor` (at most max_rho): the penalty grows only where the constraint does not yield.
@@ -112,6 +112,10 @@ class PenalizedProblem {
   // open. Returns false (multipliers unchanged) if the evaluation fails.
   bool EstimateEqualityMultipliers();
   bool HasInequalities() const;
+  // Marks the equality blocks `blocks` (indices as in constraint_block) as restored by a
+  // projection (ConstraintBlock::projected): rho = 1 (their residual is c), lambda = 0, and no
+  // outer update touches them. Returns their residual blocks, for SolveProjectedLm.
+  std::vector<ceres::ResidualBlockId> SetProjected(const std::vector<int>& blocks);
   int NumConstraintBlocks() const { return int(constraints_.size()); }
   // Constraint block k (0 <= k < NumConstraintBlocks()), in the order they were added.
   const ConstraintBlock& constraint_block(int k) const { return *constraints_.at(size_t(k)); }

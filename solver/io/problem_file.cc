@@ -584,7 +584,8 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
       reader, node, "solver",
       {"tolerance", "max_outer_iterations", "max_inner_iterations", "threads", "initial_rho",
        "rho_growth", "max_rho", "inequality_method", "barrier_mu", "barrier_delta",
-       "dirtrel_initial_rho", "per_block_penalty", "analytic_lifted_jacobians"},
+       "dirtrel_initial_rho", "per_block_penalty", "analytic_lifted_jacobians",
+       "dirtrel_inner_solver"},
       "{tolerance: 1.0e-6}");
   const auto number = [&](const char* key, double* out) {
     if (section.Has(key)) *out = reader->Number(section.Get(key), section.Field(key));
@@ -614,6 +615,11 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   if (section.Has("analytic_lifted_jacobians")) {
     settings->analytic_lifted_jacobians = reader->Bool(section.Get("analytic_lifted_jacobians"),
                                                        section.Field("analytic_lifted_jacobians"));
+  }
+  if (section.Has("dirtrel_inner_solver")) {
+    settings->dirtrel_inner_solver = ParseName<InnerSolver>(
+        reader, section.Get("dirtrel_inner_solver"), section.Field("dirtrel_inner_solver"),
+        &ParseInnerSolver, {"projected", "ceres"});
   }
 }
 

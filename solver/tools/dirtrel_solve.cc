@@ -41,6 +41,11 @@ DEFINE_int32(max_iterations, 0, "Maximum outer (augmented-Lagrangian) iterations
 DEFINE_int32(max_inner_iterations, 0, "Maximum Levenberg-Marquardt iterations per inner solve.");
 DEFINE_double(tolerance, 0.0, "Constraint tolerance at convergence (default: 1e-6).");
 DEFINE_string(initial_guess, "", "Warm start from this solution.json (resampled if N differs).");
+DEFINE_string(inner_solver, "",
+              "DIRTREL's inner solver: ceres (Ceres' LM, the Riccati and funnel defects "
+              "penalised) or projected (P and S restored by the exact recursions after every "
+              "LM step, those defects held exactly). Default: the problem file's "
+              "solver.dirtrel_inner_solver, else ceres.");
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
               "Jet-derived linearisation) or autodiff (DynamicAutoDiffCostFunction throughout).");
@@ -99,6 +104,10 @@ void ApplyFlags(dirtrel::Problem* p) {
       throw InputError("--lifted_jacobians=" + FLAGS_lifted_jacobians + ": use analytic or autodiff");
     }
     p->solver.analytic_lifted_jacobians = FLAGS_lifted_jacobians == "analytic";
+  }
+  if (!FLAGS_inner_solver.empty() &&
+      !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
+    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected or ceres");
   }
   if (FLAGS_tolerance < 0) throw InputError("--tolerance must be positive");
   if (FLAGS_tolerance > 0) p->solver.tolerance = FLAGS_tolerance;

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "solver/dynamics/linearization.h"
+#include "solver/error.h"
 #include "solver/linalg/symmetric_sqrt.h"
 #include "solver/lqr/tvlqr.h"
 #include "solver/residuals/funnel_cost_residual.h"
@@ -70,10 +71,36 @@ FunnelVariables InitialFunnel(const Problem& problem, const RobotModel& robot,
   return funnel;
 }
 
-void AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> robot,
-                     std::shared_ptr<const LinearizationCache> cache, TrajectoryVariables* vars,
-                     FunnelVariables* funnel, PenalizedProblem* out) {
+bool ProjectLiftedVariables(const Problem& problem, const RobotModel& robot,
+                            const TrajectoryVariables& vars, FunnelVariables* funnel) {
+  FunnelVariables exact;
+  try {
+    exact = InitialFunnel(problem, robot, vars);
+  } catch (const InputError&) {
+    return false;
+  }
+  const int N = vars.N(), np = funnel->packed_size(), ns = funnel->nx() * funnel->columns();
+  for (int i = 0; i < N; ++i) {
+    for (int k = 0; k < np; ++k) {
+      if (!std::isfinite(exact.P(i)[k])) return false;
+    }
+    for (int k = 0; k < ns; ++k) {
+      if (!std::isfinite(exact.S(i)[k])) return false;
+    }
+  }
+  for (int i = 0; i < N; ++i) {
+    std::copy(exact.P(i), exact.P(i) + np, funnel->P(i));
+    std::copy(exact.S(i), exact.S(i) + ns, funnel->S(i));
+  }
+  return true;
+}
+
+std::vector<int> AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> robot,
+                                 std::shared_ptr<const LinearizationCache> cache,
+                                 TrajectoryVariables* vars, FunnelVariables* funnel,
+                                 PenalizedProblem* out) {
   AddDirtranTerms(problem, robot, vars, out);
+  std::vector<int> lifted_defects;
   const int N = vars->N(), nx = vars->nx(), c = funnel->columns();
   const int np = funnel->packed_size();
   const RobustSpec& rs = problem.robust;
@@ -100,6 +127,8 @@ void AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
       blocks.insert(blocks.end(), extra.begin(), extra.end());
       return blocks;
     };
+    lifted_defects.push_back(out->NumConstraintBlocks());
+    lifted_defects.push_back(out->NumConstraintBlocks() + 1);
     if (analytic) {
       out->AddEquality(std::make_unique<RiccatiDefectCostFunction>(cache, i, problem.lqr.Q,
                                                                     problem.lqr.R),
@@ -150,6 +179,7 @@ void AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
                                                                 o.radius * o.radius)));
     }
   }
+  return lifted_defects;
 }
 
 std::unique_ptr<DirtrelProblem> MakeDirtrelProblem(const Problem& problem,
@@ -163,7 +193,8 @@ std::unique_ptr<DirtrelProblem> MakeDirtrelProblem(const Problem& problem,
   ceres::Problem::Options options;
   options.evaluation_callback = d->cache.get();
   d->penalized = std::make_unique<PenalizedProblem>(options);
-  AddDirtrelTerms(problem, robot, d->cache, vars, &d->funnel, d->penalized.get());
+  d->lifted_defects =
+      AddDirtrelTerms(problem, robot, d->cache, vars, &d->funnel, d->penalized.get());
   return d;
 }
 

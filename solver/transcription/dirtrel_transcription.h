@@ -39,15 +39,26 @@ std::vector<LinearizationCache::KnotPointers> CacheKnots(TrajectoryVariables* va
 FunnelVariables InitialFunnel(const Problem& problem, const RobotModel& robot,
                               const TrajectoryVariables& vars);
 
-void AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> robot,
-                     std::shared_ptr<const LinearizationCache> cache, TrajectoryVariables* vars,
-                     FunnelVariables* funnel, PenalizedProblem* out);
+// Adds every DIRTREL term; returns the indices (PenalizedProblem::constraint_block) of the
+// Riccati and funnel defect blocks, which ProjectLiftedVariables restores.
+std::vector<int> AddDirtrelTerms(const Problem& problem, std::shared_ptr<const RobotModel> robot,
+                                 std::shared_ptr<const LinearizationCache> cache,
+                                 TrajectoryVariables* vars, FunnelVariables* funnel,
+                                 PenalizedProblem* out);
+
+// Rewrites P and S in `funnel` (in place: they are the problem's parameter blocks) by the exact
+// recursions on the nominal trajectory in `vars`, so every Riccati and funnel defect is zero.
+// Returns false, leaving `funnel` unchanged, if the dynamics or TVLQR fail there or the result
+// is not finite.
+bool ProjectLiftedVariables(const Problem& problem, const RobotModel& robot,
+                            const TrajectoryVariables& vars, FunnelVariables* funnel);
 
 // Everything a DIRTREL solve optimises over `vars` (which must outlive it): the lifted
 // variables initialised by the exact recursions, the linearisation cache (with its closed-loop
 // layer) as the problem's evaluation callback, and the penalised problem with every term.
 struct DirtrelProblem {
   FunnelVariables funnel;
+  std::vector<int> lifted_defects;  // the Riccati and funnel defect blocks
   std::shared_ptr<LinearizationCache> cache;
   std::unique_ptr<PenalizedProblem> penalized;
 };

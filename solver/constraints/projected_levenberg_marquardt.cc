@@ -1,0 +1,321 @@
+#include "solver/constraints/projected_levenberg_marquardt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <Eigen/SparseCore>
+#include <ceres/cost_function.h>
+#include <ceres/crs_matrix.h>
+
+namespace dirtrel {
+namespace {
+
+// Ceres' LevenbergMarquardtStrategy constants.
+constexpr double kMinDiagonal = 1e-6, kMaxDiagonal = 1e32;
+constexpr double kMinRelativeDecrease = 1e-3;
+constexpr double kMinMu = 1e-16, kMaxMu = 1e32;
+// The KKT solve's quasi-definite regularisation and its refinement steps.
+constexpr double kQuasiDefiniteDelta = 1e-10;
+constexpr int kRefinementSteps = 2;
+
+class ParameterValues {
+ public:
+  explicit ParameterValues(ceres::Problem* problem) {
+    problem->GetParameterBlocks(&blocks_);
+    for (double* b : blocks_) sizes_.push_back(problem->ParameterBlockSize(b));
+  }
+  std::vector<double> Get() const {
+    std::vector<double> v;
+    for (size_t k = 0; k < blocks_.size(); ++k) v.insert(v.end(), blocks_[k], blocks_[k] + sizes_[k]);
+    return v;
+  }
+  void Set(const std::vector<double>& v) const {
+    size_t at = 0;
+    for (size_t k = 0; k < blocks_.size(); ++k) {
+      std::copy(v.begin() + long(at), v.begin() + long(at + size_t(sizes_[k])), blocks_[k]);
+      at += size_t(sizes_[k]);
+    }
+  }
+
+ private:
+  std::vector<double*> blocks_;
+  std::vector<int> sizes_;
+};
+
+// F, r = [r_free; c] and J = [J; C] at the current parameter values (columns: the variable
+// blocks; rows: the free residual blocks, then the projected ones).
+struct Evaluation {
+  double cost = 0.0;
+  std::vector<double> residuals;
+  ceres::CRSMatrix jacobian;
+  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> Jacobian() const {
+    return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(jacobian.values.size()),
+            jacobian.rows.data(), jacobian.cols.data(), jacobian.values.data()};
+  }
+  Eigen::Map<const Eigen::VectorXd> r() const {
+    return {residuals.data(), Eigen::Index(residuals.size())};
+  }
+};
+
+bool Evaluate(ceres::Problem* problem, const ceres::Problem::EvaluateOptions& options,
+              Evaluation* out) {
+  if (!problem->Evaluate(options, &out->cost, &out->residuals, nullptr, &out->jacobian)) {
+    return false;
+  }
+  return std::isfinite(out->cost);
+}
+
+}  // namespace
+
+ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function<bool()>& project,
+                                    const ProjectedLmOptions& options) {
+  ProjectedLmSummary summary;
+  ceres::Problem::EvaluateOptions eval;
+  {
+    std::vector<double*> all;
+    problem->GetParameterBlocks(&all);
+    for (double* b : all) {
+      if (!problem->IsParameterBlockConstant(b)) eval.parameter_blocks.push_back(b);
+    }
+  }
+  eval.num_threads = std::max(1, options.threads);
+  // Rows: the free residual blocks, then the projected ones.
+  int free_rows = 0, constraint_rows = 0;
+  {
+    std::vector<ceres::ResidualBlockId> all;
+    problem->GetResidualBlocks(&all);
+    const auto& c = options.projected_residuals;
+    for (ceres::ResidualBlockId id : all) {
+      if (std::find(c.begin(), c.end(), id) != c.end()) continue;
+      eval.residual_blocks.push_back(id);
+      free_rows += problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    }
+    for (ceres::ResidualBlockId id : c) {
+      eval.residual_blocks.push_back(id);
+      constraint_rows += problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    }
+  }
+  // The variable part of z, in the Jacobian's column order; 1 marks a free (damped) column.
+  std::vector<int> sizes;
+  std::vector<double> free_column;
+  int dependent_columns = 0;
+  for (double* b : eval.parameter_blocks) {
+    const int size = problem->ParameterBlockSize(b);
+    const auto& p = options.projected_blocks;
+    const bool dependent = std::find(p.begin(), p.end(), b) != p.end();
+    sizes.push_back(size);
+    free_column.insert(free_column.end(), size_t(size), dependent ? 0.0 : 1.0);
+    if (dependent) dependent_columns += size;
+  }
+  if (dependent_columns != constraint_rows) {
+    summary.failed = true;
+    summary.message = "the projected residuals (" + std::to_string(constraint_rows) +
+                      " rows) do not match the projected parameters (" +
+                      std::to_string(dependent_columns) + " values)";
+    return summary;
+  }
+  const Eigen::Map<const Eigen::VectorXd> is_free(free_column.data(),
+                                                 Eigen::Index(free_column.size()));
+  const Eigen::Index n = is_free.size(), m = constraint_rows;
+  auto add_step = [&](const Eigen::VectorXd& dz) {
+    Eigen::Index at = 0;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      for (int j = 0; j < sizes[k]; ++j) eval.parameter_blocks[k][j] += dz[at++];
+    }
+  };
+  auto free_norm = [&] {
+    double s = 0.0;
+    Eigen::Index at = 0;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      for (int j = 0; j < sizes[k]; ++j, ++at) {
+        s += is_free[at] * eval.parameter_blocks[k][j] * eval.parameter_blocks[k][j];
+      }
+    }
+    return std::sqrt(s);
+  };
+
+  const ParameterValues values(problem);
+  Evaluation current, trial;
+  if (!project() || !Evaluate(problem, eval, &current)) {
+    summary.failed = true;
+    summary.message = "cannot evaluate the starting point";
+    return summary;
+  }
+  summary.initial_cost = summary.final_cost = current.cost;
+  std::vector<double> saved = values.Get();
+
+  // The KKT matrix's lower triangle, with -delta I in the constraint block: a quasi-definite
+  // approximation that LDL' factors in any ordering; iterative refinement against the exact
+  // matrix (delta = 0) removes the O(delta) error. The damping mu D is written into its
+  // diagonal in place for each trial.
+  using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  Eigen::SparseMatrix<double> kkt;
+  RowMajorMatrix J, C;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+  Eigen::Index analysed_nonzeros = -1;
+  // C = [C_y C_p] split by column (C_p is square and invertible), and LU of C_p.
+  std::vector<Eigen::Index> free_index, dependent_index, column_position(static_cast<size_t>(n), 0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    auto& list = is_free[j] > 0.0 ? free_index : dependent_index;
+    column_position[size_t(j)] = Eigen::Index(list.size());
+    list.push_back(j);
+  }
+  Eigen::SparseMatrix<double> C_y;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> dependent_lu;
+  bool analysed_C_p = false;
+  // dz with its dependent part replaced by the linearised projection's response to dy.
+  auto ConsistentStep = [&](const Eigen::VectorXd& dz) {
+    Eigen::VectorXd dy(Eigen::Index(free_index.size()));
+    for (size_t k = 0; k < free_index.size(); ++k) dy[Eigen::Index(k)] = dz[free_index[k]];
+    const Eigen::VectorXd dp = dependent_lu.solve(-(C_y * dy));
+    Eigen::VectorXd out = dz;
+    for (size_t k = 0; k < dependent_index.size(); ++k) out[dependent_index[k]] = dp[Eigen::Index(k)];
+    return out;
+  };
+  Eigen::VectorXd rhs(n + m), g, undamped_diagonal(n), damping(n);
+  auto form_model = [&] {
+    const auto all = current.Jacobian();
+    J = all.topRows(free_rows);
+    C = all.bottomRows(m);
+    // H + C'C: adding C'C changes no solution (C dz = 0 there, so it only shifts nu) but makes
+    // the leading block positive definite on the dependent columns too (C_p is invertible),
+    // so that with -delta I below the matrix is quasi-definite.
+    const Eigen::SparseMatrix<double> H = J.transpose() * J;
+    const Eigen::SparseMatrix<double> HC = H + Eigen::SparseMatrix<double>(C.transpose() * C);
+    g = J.transpose() * current.r().head(free_rows);
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(size_t(HC.nonZeros() / 2 + C.nonZeros() + n + m));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      t.emplace_back(j, j, 0.0);  // every column structurally on the diagonal
+      for (Eigen::SparseMatrix<double>::InnerIterator it(HC, j); it; ++it) {
+        if (it.row() >= j) t.emplace_back(it.row(), j, it.value());
+      }
+    }
+    for (Eigen::Index i = 0; i < m; ++i) {
+      for (RowMajorMatrix::InnerIterator it(C, i); it; ++it) t.emplace_back(n + i, it.col(), it.value());
+      t.emplace_back(n + i, n + i, -kQuasiDefiniteDelta);
+    }
+    kkt.resize(n + m, n + m);
+    kkt.setFromTriplets(t.begin(), t.end());
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // In a compressed lower triangle the diagonal is each column's first entry.
+      undamped_diagonal[j] = kkt.valuePtr()[kkt.outerIndexPtr()[j]];
+      damping[j] = is_free[j] > 0.0 ? std::clamp(H.coeff(j, j), kMinDiagonal, kMaxDiagonal) : 0.0;
+    }
+    // The linearised constraint is C dz = 0, not -c: the projection defines p, and whatever c
+    // it leaves (rounding, or a linearisation that differs from the defect's in the last
+    // digits) is not something a step can remove. With -c, dp = -C_p^-1 c survives as dy -> 0
+    // and the model predicts a decrease J_p'r . dp that the projection never delivers, so at
+    // large penalties every small step is rejected.
+    rhs.head(n) = -g;
+    rhs.tail(m).setZero();
+    {
+      std::vector<Eigen::Triplet<double>> cy, cp;
+      for (Eigen::Index i = 0; i < m; ++i) {
+        for (RowMajorMatrix::InnerIterator it(C, i); it; ++it) {
+          const Eigen::Index j = it.col();
+          (is_free[j] > 0.0 ? cy : cp).emplace_back(i, column_position[size_t(j)], it.value());
+        }
+      }
+      C_y.resize(m, Eigen::Index(free_index.size()));
+      C_y.setFromTriplets(cy.begin(), cy.end());
+      Eigen::SparseMatrix<double> C_p(m, m);
+      C_p.setFromTriplets(cp.begin(), cp.end());
+      if (!analysed_C_p) {
+        dependent_lu.analyzePattern(C_p);
+        analysed_C_p = true;
+      }
+      dependent_lu.factorize(C_p);
+    }
+    if (kkt.nonZeros() != analysed_nonzeros) {
+      ldlt.analyzePattern(kkt);
+      analysed_nonzeros = kkt.nonZeros();
+    }
+  };
+  form_model();
+  // K x with delta = 0 in the constraint block.
+  auto exact_product = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y = kkt.selfadjointView<Eigen::Lower>() * x;
+    y.tail(m) += kQuasiDefiniteDelta * x.tail(m);
+    return y;
+  };
+  double mu = std::max(kMinMu, options.initial_mu), decrease_factor = 2.0;
+  while (summary.iterations() < options.max_iterations) {
+    if (options.stop_requested && options.stop_requested()) {
+      summary.message = "interrupted";
+      break;
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      kkt.valuePtr()[kkt.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
+    }
+    ldlt.factorize(kkt);
+    Eigen::VectorXd dz;
+    if (ldlt.info() == Eigen::Success) {
+      Eigen::VectorXd sol = ldlt.solve(rhs);
+      for (int k = 0; k < kRefinementSteps; ++k) sol += ldlt.solve(rhs - exact_product(sol));
+      // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
+      // large; in dp it is what the model gets wrong against p's true response (the
+      // projection). So dp is recomputed from dy alone: C_p dp = -C_y dy.
+      sol.head(n) = ConsistentStep(sol.head(n));
+      dz = sol.head(n);
+    }
+    if (ldlt.info() != Eigen::Success || !dz.allFinite()) {
+      ++summary.unsuccessful_steps;
+      mu *= decrease_factor;
+      decrease_factor *= 2.0;
+      if (mu > kMaxMu) {
+        summary.failed = true;
+        summary.message = "the damped KKT system cannot be factored";
+        break;
+      }
+      continue;
+    }
+    if (dz.cwiseProduct(is_free).norm() <=
+        options.parameter_tolerance * (free_norm() + options.parameter_tolerance)) {
+      summary.converged = true;
+      summary.message = "parameter tolerance";
+      break;
+    }
+    const Eigen::VectorXd Jdz = J * dz;
+    const double predicted = -(g.dot(dz) + 0.5 * Jdz.squaredNorm());
+
+    add_step(dz);
+    const bool evaluated = predicted > 0.0 && project() && Evaluate(problem, eval, &trial);
+    const double ratio = evaluated ? (current.cost - trial.cost) / predicted : -1.0;
+    if (evaluated && ratio > kMinRelativeDecrease) {
+      ++summary.successful_steps;
+      const double change = current.cost - trial.cost;
+      std::swap(current, trial);
+      saved = values.Get();
+      summary.final_cost = current.cost;
+      mu = std::max(kMinMu, mu * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3)));
+      decrease_factor = 2.0;
+      if (std::abs(change) <= options.function_tolerance * current.cost) {
+        summary.converged = true;
+        summary.message = "function tolerance";
+        break;
+      }
+      form_model();
+    } else {
+      ++summary.unsuccessful_steps;
+      values.Set(saved);
+      mu *= decrease_factor;
+      decrease_factor *= 2.0;
+      if (mu > kMaxMu) {
+        // Ceres reports its minimum trust region radius as convergence: no step decreases F.
+        summary.converged = true;
+        summary.message = "minimum trust region radius";
+        break;
+      }
+    }
+  }
+  if (summary.message.empty()) summary.message = "maximum iterations";
+  values.Set(saved);
+  return summary;
+}
+
+}  // namespace dirtrel

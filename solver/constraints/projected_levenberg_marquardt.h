@@ -1,0 +1,73 @@
+// Levenberg-Marquardt on a problem whose variables split into free ones y and dependent ones p
+// = p(y), held by equality residuals c(y, p) = 0 that a projection restores exactly: the inner
+// solver of DIRTREL, where p are the lifted P_i, S_i and c the Riccati and funnel defects.
+//
+// It minimises F(y) = 1/2 |r(y, p(y))|^2 over the other residuals r. Each iteration
+//   1. evaluates r, c and their Jacobians J = [J_y J_p], C = [C_y C_p] once, and solves the
+//      equality-constrained damped Gauss-Newton model
+//          minimise 1/2 |r + J dz|^2 + mu/2 dy' D dy   subject to   c + C dz = 0
+//      through its KKT system
+//          [ J'J + mu D   C' ] [ dz ]   [ -J'r ]
+//          [ C            0  ] [ nu ] = [ -c   ]
+//      (sparse LU), D = diag(J_y'J_y) clamped to [1e-6, 1e32] on the free columns and 0 on the
+//      dependent ones (Marquardt scaling as in Ceres' LM). Because C_p is invertible, dp is the
+//      linearised response of p to dy, so dz is the Gauss-Newton step of F(y) itself;
+//   2. moves to z + dz and calls `project`, which replaces p by p(y + dy) (the exact
+//      recursions): the trial point satisfies c = 0 again (a second-order correction, Nocedal
+//      & Wright section 15.5);
+//   3. accepts the trial point if the actual decrease of F is at least 1e-3 of the decrease the
+//      model predicts, and updates mu by Nielsen's rule, as Ceres does.
+// Penalising c instead (plain LM on |r|^2 + rho |c|^2) turns each step's second-order defect
+// into a rise of the merit function; at the large rho that tight defects need, the trust region
+// collapses and LM crawls (the Maratos effect). That is what stalled DIRTREL under Ceres' LM
+// (README, Benchmarks). Penalising c with a fixed weight and damping every column also fails:
+// where another penalty outweighs the defect weight, or mu is large, the step's dp is no
+// longer p's response to dy and the projection undoes it.
+#ifndef DIRTREL_SOLVER_CONSTRAINTS_PROJECTED_LEVENBERG_MARQUARDT_H_
+#define DIRTREL_SOLVER_CONSTRAINTS_PROJECTED_LEVENBERG_MARQUARDT_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <ceres/problem.h>
+
+namespace dirtrel {
+
+struct ProjectedLmOptions {
+  int max_iterations = 500;
+  // Converged when an accepted step changes F by at most function_tolerance * F, or when
+  // |dy| <= parameter_tolerance (|y| + parameter_tolerance).
+  double function_tolerance = 1e-12;
+  double parameter_tolerance = 1e-12;
+  double initial_mu = 1e-4;  // Ceres' initial trust region radius 1e4
+  int threads = 1;
+  // The dependent parameter blocks p, which `project` rewrites, and the residual blocks c that
+  // define them. The number of residuals in c must equal the size of p.
+  std::vector<const double*> projected_blocks;
+  std::vector<ceres::ResidualBlockId> projected_residuals;
+  // Polled once per iteration; true stops the solve (the current iterate is kept).
+  std::function<bool()> stop_requested;
+};
+
+struct ProjectedLmSummary {
+  bool converged = false;
+  bool failed = false;          // no evaluation possible at the start, or bad options
+  std::string message;
+  int successful_steps = 0;
+  int unsuccessful_steps = 0;
+  double initial_cost = 0.0;    // F after the initial projection
+  double final_cost = 0.0;
+  int iterations() const { return successful_steps + unsuccessful_steps; }
+};
+
+// `project` rewrites the dependent parameter blocks in place from the others; it returns false
+// if it cannot (e.g. NaN from the dynamics), which rejects the trial step. It is also applied
+// to the starting point. The problem's parameter values hold the best accepted iterate on
+// return.
+ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function<bool()>& project,
+                                    const ProjectedLmOptions& options);
+
+}  // namespace dirtrel
+
+#endif  // DIRTREL_SOLVER_CONSTRAINTS_PROJECTED_LEVENBERG_MARQUARDT_H_

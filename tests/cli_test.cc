@@ -93,7 +93,8 @@ TEST(Cli, BadFlagValuesAreBadInput) {
   const std::string pendulum =
       "--problem=" + std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml";
   for (const char* flag : {"--method=dirtrex", "--integrator=leapfrog", "--knots=1",
-                           "--robust_rule=sigma", "--lifted_jacobians=numeric"}) {
+                           "--robust_rule=sigma", "--lifted_jacobians=numeric",
+                           "--inner_solver=sqp"}) {
     SCOPED_TRACE(flag);
     const RunResult r = RunSolver(pendulum + " " + flag + " --out=" + TempDir("flags"));
     EXPECT_EQ(r.exit_code, 2) << r.output;

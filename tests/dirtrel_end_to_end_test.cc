@@ -99,6 +99,43 @@ TEST(DirtrelEndToEnd, LinearSystemWithTwelveStatesSolvesAndMatchesTheRecursions)
   ExpectLiftedEqualsReduced(p, s, 1e-6);
 }
 
+// The projected inner solver (solver.dirtrel_inner_solver: projected) on the paper's pendulum:
+// the same end-to-end requirements, and the lifted funnel against the recursions. It lands on
+// the optimum that Ceres' LM finds (T = 2.1495 s, l_W = 1.877, README) by a different path,
+// so T and l_W are checked to half a unit of the 4th digit printed there.
+TEST(DirtrelEndToEnd, ProjectedInnerSolverOnThePendulum) {
+  PreparedProblem dirtran = Prepared("pendulum.yaml", Method::kDirtran);
+  const Solution a = Solve(dirtran.problem, dirtran.robot, SolveOptions(), nullptr);
+  PreparedProblem p = Prepared("pendulum.yaml", Method::kDirtrel);
+  p.problem.solver.dirtrel_inner_solver = InnerSolver::kProjected;
+  p.problem.solver.tolerance = 1e-9;
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(a.converged) << a.status;
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_LE(s.max_violation, 1e-9);  // every defect, Riccati and funnel included
+  double peak = 0;
+  for (int i = 1; i < s.u.rows(); ++i) peak = std::max(peak, std::abs(s.u(i, 0)));
+  EXPECT_LE(peak, 2.9);
+  EXPECT_LT(s.cost_robust_algorithm1, a.cost_robust_algorithm1);
+  EXPECT_GT(s.h * (s.N - 1), a.h * (a.N - 1));
+  EXPECT_NEAR(s.h * (s.N - 1), 2.1495, 5e-5);
+  EXPECT_NEAR(s.cost_robust_algorithm1, 1.877, 5e-4);
+  ExpectLiftedEqualsReduced(p, s, 1e-6);
+}
+
+// Where Ceres' LM stalls (the cart-pole at N = 51: 40 outer iterations, not converged; README,
+// Speed), the projected inner solver converges with every defect met.
+TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
+  PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
+  p.problem.knots = 51;
+  p.problem.solver.dirtrel_inner_solver = InnerSolver::kProjected;
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_LE(s.max_violation, 1e-6);
+  EXPECT_LE(s.max_defect, 1e-6);
+  ExpectLiftedEqualsReduced(p, s, 1e-6);  // P, S come from the recursions after each step
+}
+
 TEST(DirtrelEndToEnd, CartPoleConvergesClearOfTheForceLimit) {
   PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);

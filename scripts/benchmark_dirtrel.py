@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """DIRTRAN against DIRTREL on the paper's pendulum and cart-pole for several N: wall time,
 outer and inner iterations, time per inner iteration, and the DIRTREL/DIRTRAN ratio, as the
-README's table. Also runs dirtrel_benchmark for the stride table and the per-iteration split.
+README's table. DIRTREL runs twice, with each inner solver (--inner_solver=ceres, the default,
+and --inner_solver=projected). Also runs dirtrel_benchmark for the stride table and the per-iteration split.
 
 Usage: scripts/benchmark_dirtrel.py [--build build] [--knots 51,101,201,401]
                                     [--skip_table] [--skip_micro]
@@ -58,23 +59,30 @@ def micro_benchmarks(build):
 def solve_table(args):
     knots = [int(k) for k in args.knots.split(",")]
     print("| problem | N | DIRTRAN s | outer | inner | ms/iter | DIRTREL s | outer | inner | "
-          "ms/iter | DIRTREL/DIRTRAN | l_W DIRTRAN | l_W DIRTREL |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "ms/iter | DIRTREL/DIRTRAN | projected s | outer | inner | ms/iter | "
+          "projected/DIRTRAN | l_W DIRTRAN | l_W DIRTREL | l_W projected |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    mark = lambda s: "" if s["converged"] else " (not converged)"
+    per_iter = lambda t, s: f"{1e3 * t / max(1, s['inner_iterations']):.2f}"
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.problems.split(","):
             problem = os.path.join(ROOT, "data", "problems", name + ".yaml")
             for n in knots:
                 n_flag = "--knots=" + str(n)
                 a = solve(args.build, problem, os.path.join(tmp, "a"), ["--method=dirtran", n_flag])
-                b = solve(args.build, problem, os.path.join(tmp, "b"), ["--method=dirtrel", n_flag])
-                ta, tb = a["solve_seconds"], b["dirtrel_seconds"]
-                mark = lambda s: "" if s["converged"] else " (not converged)"
+                b = solve(args.build, problem, os.path.join(tmp, "b"),
+                          ["--method=dirtrel", n_flag, "--inner_solver=ceres"])
+                c = solve(args.build, problem, os.path.join(tmp, "c"),
+                          ["--method=dirtrel", n_flag, "--inner_solver=projected"])
+                ta, tb, tc = a["solve_seconds"], b["dirtrel_seconds"], c["dirtrel_seconds"]
                 print(f"| {name} | {n} | {ta:.3f}{mark(a)} | {a['outer_iterations']} | "
-                      f"{a['inner_iterations']} | {1e3 * ta / max(1, a['inner_iterations']):.2f} | "
+                      f"{a['inner_iterations']} | {per_iter(ta, a)} | "
                       f"{tb:.3f}{mark(b)} | {b['outer_iterations']} | {b['inner_iterations']} | "
-                      f"{1e3 * tb / max(1, b['inner_iterations']):.2f} | {tb / ta:.1f} | "
-                      f"{a['cost']['robust_algorithm1']:.4g} | {b['cost']['robust_algorithm1']:.4g} |",
-                      flush=True)
+                      f"{per_iter(tb, b)} | {tb / ta:.1f} | "
+                      f"{tc:.3f}{mark(c)} | {c['outer_iterations']} | {c['inner_iterations']} | "
+                      f"{per_iter(tc, c)} | {tc / ta:.1f} | "
+                      f"{a['cost']['robust_algorithm1']:.4g} | {b['cost']['robust_algorithm1']:.4g} | "
+                      f"{c['cost']['robust_algorithm1']:.4g} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Solves the paper's pendulum and cart-pole with DIRTRAN and with DIRTREL (both robust
-constraint rules) and prints the README table.
+constraint rules with the default inner solver, and the paper rule with the projected one) and
+prints the README table.
 
 Usage: scripts/core_results.py [--build build] [--repeats 3]
 
@@ -27,11 +28,13 @@ def main():
                           ("cart-pole", "data/problems/cartpole.yaml")):
         cases += [(name, problem, ["--method=dirtran"]),
                   (name, problem, ["--method=dirtrel", "--robust_rule=paper"]),
-                  (name, problem, ["--method=dirtrel", "--robust_rule=support"])]
-    print("| problem | method | rule | integrator | N | converged | T (s) | outer | inner | "
+                  (name, problem, ["--method=dirtrel", "--robust_rule=support"]),
+                  (name, problem, ["--method=dirtrel", "--robust_rule=paper",
+                                   "--inner_solver=projected"])]
+    print("| problem | method | rule | inner solver | integrator | N | converged | T (s) | outer | inner | "
           "max defect | max abs(u) | max abs(u_i), i >= 2 | l_W (Algorithm 1) | "
           "solve time (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for name, problem, extra in cases:
             times = []
@@ -42,7 +45,8 @@ def main():
             umax = max(abs(v) for row in s["u"] for v in row)
             umax2 = max(abs(v) for row in s["u"][1:] for v in row)
             rule = s["robust_rule"] if s["method"] == "dirtrel" else "-"
-            print(f"| {name} | {s['method']} | {rule} | {s['integrator']} | {s['N']} | "
+            inner = s["inner_solver"] or "-"
+            print(f"| {name} | {s['method']} | {rule} | {inner} | {s['integrator']} | {s['N']} | "
                   f"{str(s['converged']).lower()} | {s['h'] * (s['N'] - 1):.4f} | "
                   f"{s['outer_iterations']} | {s['inner_iterations']} | "
                   f"{s['max_defect']:.1e} | {umax:.3f} | {umax2:.3f} | "

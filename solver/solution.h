@@ -66,6 +66,7 @@ struct Solution {
   std::vector<std::string> state_names, input_names, disturbance_names;
   Eigen::MatrixXd D, E1, Q, R, QN, Ql, Rl, QNl;
   std::string robust_rule;    // "paper" or "support" (DIRTREL)
+  std::string inner_solver;   // "ceres" or "projected" (DIRTREL; empty for DIRTRAN)
   std::vector<OuterIterationRecord> history;
 };
 

@@ -177,6 +177,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     s.QNl = problem.robust.QNl;
     s.robust_rule = ToString(problem.robust.rule);
   }
+  if (dirtrel) s.inner_solver = ToString(problem.solver.dirtrel_inner_solver);
   if (std::isfinite(s.max_defect)) {
     EvaluateFeedbackAndFunnel(problem, *robot, vars, &s);
     if (dirtrel) {

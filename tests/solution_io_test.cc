@@ -120,6 +120,7 @@ Solution MakeSolution() {
   s.Rl = s.R;
   // QNl left empty: written as [].
   s.robust_rule = "support";
+  s.inner_solver = "projected";
   for (int i = 0; i < 2; ++i) {
     OuterIterationRecord r;
     r.iteration = i;
@@ -225,6 +226,7 @@ TEST_F(SolutionIoTest, RoundTripKeepsEveryFieldExactly) {
   ExpectSameMatrix(r.Rl, s.Rl, "Rl");
   ExpectSameMatrix(r.QNl, s.QNl, "QNl");
   EXPECT_EQ(r.robust_rule, s.robust_rule);
+  EXPECT_EQ(r.inner_solver, s.inner_solver);
   ASSERT_EQ(r.history.size(), s.history.size());
   for (size_t i = 0; i < s.history.size(); ++i) {
     SCOPED_TRACE("history[" + std::to_string(i) + "]");
@@ -302,6 +304,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "Rl",
                                           "QNl",
                                           "robust_rule",
+                                          "inner_solver",
                                           "history"};
   EXPECT_EQ(keys, expected);
 

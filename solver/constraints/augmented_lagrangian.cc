@@ -121,7 +121,6 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   ProjectedLmOptions projected_options;
   projected_options.function_tolerance = options.function_tolerance;
   projected_options.parameter_tolerance = options.parameter_tolerance;
-  projected_options.threads = options.threads;
   projected_options.projected_blocks = options.projected_blocks;
   projected_options.projected_residuals = options.projected_residuals;
   projected_options.stop_requested = [] { return StopRequested(); };

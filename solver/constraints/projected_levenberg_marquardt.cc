@@ -66,6 +66,10 @@ bool Evaluate(ceres::Problem* problem, const ceres::Problem::EvaluateOptions& op
   if (!problem->Evaluate(options, &out->cost, &out->residuals, nullptr, &out->jacobian)) {
     return false;
   }
+  // F summed here, in a fixed order.
+  out->cost = 0.5 * Eigen::Map<const Eigen::VectorXd>(out->residuals.data(),
+                                                      Eigen::Index(out->residuals.size()))
+                        .squaredNorm();
   return std::isfinite(out->cost);
 }
 
@@ -82,7 +86,11 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       if (!problem->IsParameterBlockConstant(b)) eval.parameter_blocks.push_back(b);
     }
   }
-  eval.num_threads = std::max(1, options.threads);
+  // One thread: with two, Problem::Evaluate's results differ in the last bits from run to run
+  // (measured: the pendulum at N = 101 took 16500 and 16850 inner iterations in two identical
+  // runs, 17200 twice with one thread), and the solve must be reproducible. Evaluation is a
+  // small part of an iteration here; the KKT assembly and factorisation dominate.
+  eval.num_threads = 1;
   // Rows: the free residual blocks, then the projected ones.
   int free_rows = 0, constraint_rows = 0;
   {

@@ -41,7 +41,6 @@ struct ProjectedLmOptions {
   double function_tolerance = 1e-12;
   double parameter_tolerance = 1e-12;
   double initial_mu = 1e-4;  // Ceres' initial trust region radius 1e4
-  int threads = 1;
   // The dependent parameter blocks p, which `project` rewrites, and the residual blocks c that
   // define them. The number of residuals in c must equal the size of p.
   std::vector<const double*> projected_blocks;

@@ -82,6 +82,7 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("Rl").Matrix(s.Rl);
   w.Key("QNl").Matrix(s.QNl);
   w.Key("robust_rule").String(s.robust_rule);
+  w.Key("inner_solver").String(s.inner_solver);
 
   w.Key("history").BeginArray();
   for (const OuterIterationRecord& r : s.history) {
@@ -329,6 +330,8 @@ Solution ReadSolutionJson(const std::string& path) {
       {"QN", &s.QN}, {"Ql", &s.Ql}, {"Rl", &s.Rl}, {"QNl", &s.QNl}};
   for (const auto& [key, matrix] : weights) *matrix = in.Matrix(at(key), kAny, kAny);
   s.robust_rule = in.String(at("robust_rule"));
+  // Optional: files written before it existed are still valid initial guesses.
+  if (document["inner_solver"].IsDefined()) s.inner_solver = in.String(at("inner_solver"));
 
   const Field history = at("history");
   in.ExpectArray(history, kAny, "objects");

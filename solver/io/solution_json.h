@@ -20,6 +20,7 @@
 //     "state_names", "input_names", "disturbance_names",
 //     "D", "E1", "Q", "R", "QN", "Ql", "Rl", "QNl",   matrices as arrays of rows, empty as []
 //     "robust_rule": "support",
+//     "inner_solver": "projected",          DIRTREL's inner solver ("" for DIRTRAN)
 //     "history": [{"iteration", "phase", "cost", "max_violation", "rho",
 //                  "inner_iterations", "step_norm", "seconds"}, ...]
 //   }

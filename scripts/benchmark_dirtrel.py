@@ -5,7 +5,7 @@ README's table. DIRTREL runs twice, with each inner solver (--inner_solver=ceres
 and --inner_solver=projected). Also runs dirtrel_benchmark for the stride table and the per-iteration split.
 
 Usage: scripts/benchmark_dirtrel.py [--build build] [--knots 51,101,201,401]
-                                    [--skip_table] [--skip_micro]
+                                    [--skip_table] [--skip_micro] [--skip_linear12]
 
 Both methods run in the same invocation of this script, one after the other, on the same
 machine state. DIRTREL's time is that of its own solve (solution.json's dirtrel_seconds); its
@@ -17,7 +17,7 @@ import subprocess
 import sys
 import tempfile
 
-from dirtrel_runs import ROOT, solve
+from dirtrel_runs import PROJECTED, ROOT, solve
 
 
 def main():
@@ -27,11 +27,32 @@ def main():
     ap.add_argument("--problems", default="pendulum,cartpole")
     ap.add_argument("--skip_table", action="store_true", help="only the dirtrel_benchmark runs")
     ap.add_argument("--skip_micro", action="store_true", help="only the solve table")
+    ap.add_argument("--skip_linear12", action="store_true",
+                    help="skip the nx = 12 solves with both inner solvers")
     args = ap.parse_args()
     if not args.skip_table:
         solve_table(args)
     if not args.skip_micro:
         micro_benchmarks(args.build)
+    if not args.skip_linear12:
+        linear12_solves(args.build)
+
+
+def linear12_solves(build):
+    """DIRTREL on the nx = 12 linear system at N = 61 with each inner solver: a whole solve's
+    time per inner iteration (dirtrel_benchmark times Ceres' LM only)."""
+    print("\n| inner solver | converged | outer | inner | DIRTREL s | ms/iter | l_W |")
+    print("|---|---|---|---|---|---|---|")
+    problem = os.path.join(ROOT, "data", "problems", "linear12.yaml")
+    with tempfile.TemporaryDirectory() as tmp:
+        for inner in ("ceres", "projected"):
+            flags = PROJECTED if inner == "projected" else ["--inner_solver=ceres"]
+            s = solve(build, problem, os.path.join(tmp, inner),
+                      ["--method=dirtrel", "--knots=61"] + flags)
+            t = s["dirtrel_seconds"]
+            print(f"| {inner} | {str(s['converged']).lower()} | {s['outer_iterations']} | "
+                  f"{s['inner_iterations']} | {t:.1f} | {1e3 * t / max(1, s['inner_iterations']):.1f} | "
+                  f"{s['cost']['robust_algorithm1']:.4g} |", flush=True)
 
 
 def micro_benchmarks(build):
@@ -73,7 +94,7 @@ def solve_table(args):
                 b = solve(args.build, problem, os.path.join(tmp, "b"),
                           ["--method=dirtrel", n_flag, "--inner_solver=ceres"])
                 c = solve(args.build, problem, os.path.join(tmp, "c"),
-                          ["--method=dirtrel", n_flag, "--inner_solver=projected"])
+                          ["--method=dirtrel", n_flag] + PROJECTED)
                 ta, tb, tc = a["solve_seconds"], b["dirtrel_seconds"], c["dirtrel_seconds"]
                 print(f"| {name} | {n} | {ta:.3f}{mark(a)} | {a['outer_iterations']} | "
                       f"{a['inner_iterations']} | {per_iter(ta, a)} | "

@@ -15,7 +15,7 @@ import os
 import statistics
 import tempfile
 
-from dirtrel_runs import ROOT, solve
+from dirtrel_runs import PROJECTED, ROOT, solve
 
 
 def main():
@@ -29,8 +29,7 @@ def main():
         cases += [(name, problem, ["--method=dirtran"]),
                   (name, problem, ["--method=dirtrel", "--robust_rule=paper"]),
                   (name, problem, ["--method=dirtrel", "--robust_rule=support"]),
-                  (name, problem, ["--method=dirtrel", "--robust_rule=paper",
-                                   "--inner_solver=projected"])]
+                  (name, problem, ["--method=dirtrel", "--robust_rule=paper"] + PROJECTED)]
     print("| problem | method | rule | inner solver | integrator | N | converged | T (s) | outer | inner | "
           "max defect | max abs(u) | max abs(u_i), i >= 2 | l_W (Algorithm 1) | "
           "solve time (s) |")

@@ -8,6 +8,14 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+# DIRTREL with the projected inner solver, on one thread. Its path is sensitive to the last bits
+# of its start, and with two threads a run is not bit-repeatable (Ceres sums the cost over
+# threads in a scheduling-dependent order, e.g. in the DIRTRAN warm start). Measured: cart-pole
+# N = 51 gave 801 instead of 778 inner iterations in 1 of 4 concurrent runs with two threads,
+# and 798 in all 4 with one.
+PROJECTED = ["--inner_solver=projected", "--threads=1"]
+
+
 def solve(build, problem, out, flags=()):
     """Solves `problem` into `out` (no plot); returns the parsed solution.json. Exits on a tool
     failure; a run that does not converge (exit 3) is returned, marked converged: false."""

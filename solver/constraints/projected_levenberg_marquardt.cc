@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <Eigen/SparseCholesky>
@@ -97,8 +98,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     std::vector<ceres::ResidualBlockId> all;
     problem->GetResidualBlocks(&all);
     const auto& c = options.projected_residuals;
+    const std::unordered_set<ceres::ResidualBlockId> projected(c.begin(), c.end());
     for (ceres::ResidualBlockId id : all) {
-      if (std::find(c.begin(), c.end(), id) != c.end()) continue;
+      if (projected.count(id) > 0) continue;
       eval.residual_blocks.push_back(id);
       free_rows += problem->GetCostFunctionForResidualBlock(id)->num_residuals();
     }
@@ -111,10 +113,11 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   std::vector<int> sizes;
   std::vector<double> free_column;
   int dependent_columns = 0;
+  const std::unordered_set<const double*> dependent_blocks(options.projected_blocks.begin(),
+                                                           options.projected_blocks.end());
   for (double* b : eval.parameter_blocks) {
     const int size = problem->ParameterBlockSize(b);
-    const auto& p = options.projected_blocks;
-    const bool dependent = std::find(p.begin(), p.end(), b) != p.end();
+    const bool dependent = dependent_blocks.count(b) > 0;
     sizes.push_back(size);
     free_column.insert(free_column.end(), size_t(size), dependent ? 0.0 : 1.0);
     if (dependent) dependent_columns += size;
@@ -252,6 +255,13 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     return y;
   };
   double mu = std::max(kMinMu, options.initial_mu), decrease_factor = 2.0;
+  // After a failed step: mu grows (faster each time, as in Ceres); false once it is too large.
+  auto increase_damping = [&] {
+    ++summary.unsuccessful_steps;
+    mu *= decrease_factor;
+    decrease_factor *= 2.0;
+    return mu <= kMaxMu;
+  };
   while (summary.iterations() < options.max_iterations) {
     if (options.stop_requested && options.stop_requested()) {
       summary.message = "interrupted";
@@ -268,14 +278,10 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the
       // projection). So dp is recomputed from dy alone: C_p dp = -C_y dy.
-      sol.head(n) = ConsistentStep(sol.head(n));
-      dz = sol.head(n);
+      dz = ConsistentStep(sol.head(n));
     }
     if (ldlt.info() != Eigen::Success || !dz.allFinite()) {
-      ++summary.unsuccessful_steps;
-      mu *= decrease_factor;
-      decrease_factor *= 2.0;
-      if (mu > kMaxMu) {
+      if (!increase_damping()) {
         summary.failed = true;
         summary.message = "the damped KKT system cannot be factored";
         break;
@@ -309,11 +315,8 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       }
       form_model();
     } else {
-      ++summary.unsuccessful_steps;
       values.Set(saved);
-      mu *= decrease_factor;
-      decrease_factor *= 2.0;
-      if (mu > kMaxMu) {
+      if (!increase_damping()) {
         // Ceres reports its minimum trust region radius as convergence: no step decreases F.
         summary.converged = true;
         summary.message = "minimum trust region radius";

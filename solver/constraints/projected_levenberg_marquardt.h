@@ -5,13 +5,17 @@
 // It minimises F(y) = 1/2 |r(y, p(y))|^2 over the other residuals r. Each iteration
 //   1. evaluates r, c and their Jacobians J = [J_y J_p], C = [C_y C_p] once, and solves the
 //      equality-constrained damped Gauss-Newton model
-//          minimise 1/2 |r + J dz|^2 + mu/2 dy' D dy   subject to   c + C dz = 0
+//          minimise 1/2 |r + J dz|^2 + mu/2 dy' D dy   subject to   C dz = 0
 //      through its KKT system
 //          [ J'J + mu D   C' ] [ dz ]   [ -J'r ]
-//          [ C            0  ] [ nu ] = [ -c   ]
-//      (sparse LU), D = diag(J_y'J_y) clamped to [1e-6, 1e32] on the free columns and 0 on the
+//          [ C            0  ] [ nu ] = [  0   ]
+//      with D = diag(J_y'J_y) clamped to [1e-6, 1e32] on the free columns and 0 on the
 //      dependent ones (Marquardt scaling as in Ceres' LM). Because C_p is invertible, dp is the
-//      linearised response of p to dy, so dz is the Gauss-Newton step of F(y) itself;
+//      linearised response of p to dy, so dz is the Gauss-Newton step of F(y) itself. The
+//      system is solved as a quasi-definite one (C'C added to the leading block, -1e-10 I in
+//      the lower one) by Eigen's sparse LDL', with iterative refinement; then dp is recomputed
+//      from dy through C_p dp = -C_y dy (sparse LU), so that the model's predicted decrease is
+//      that of the linearised projection to working precision;
 //   2. moves to z + dz and calls `project`, which replaces p by p(y + dy) (the exact
 //      recursions): the trial point satisfies c = 0 again (a second-order correction, Nocedal
 //      & Wright section 15.5);
@@ -19,10 +23,12 @@
 //      model predicts, and updates mu by Nielsen's rule, as Ceres does.
 // Penalising c instead (plain LM on |r|^2 + rho |c|^2) turns each step's second-order defect
 // into a rise of the merit function; at the large rho that tight defects need, the trust region
-// collapses and LM crawls (the Maratos effect). That is what stalled DIRTREL under Ceres' LM
-// (README, Benchmarks). Penalising c with a fixed weight and damping every column also fails:
-// where another penalty outweighs the defect weight, or mu is large, the step's dp is no
-// longer p's response to dy and the projection undoes it.
+// collapses and LM crawls (the Maratos effect), one cause of DIRTREL's stalls under Ceres' LM
+// (README, Speed). This solver removes it for the lifted defects only: the robust constraints,
+// which also depend on p, stay penalised, and where they are active at large rho the same
+// crawl remains. Penalising c with a fixed weight and damping every column also fails: where
+// another penalty outweighs the defect weight, or mu is large, the step's dp is no longer p's
+// response to dy and the projection undoes it.
 #ifndef DIRTREL_SOLVER_CONSTRAINTS_PROJECTED_LEVENBERG_MARQUARDT_H_
 #define DIRTREL_SOLVER_CONSTRAINTS_PROJECTED_LEVENBERG_MARQUARDT_H_
 

@@ -102,7 +102,8 @@ def solve_table(args):
                       f"{per_iter(tb, b)} | {tb / ta:.1f} | "
                       f"{tc:.3f}{mark(c)} | {c['outer_iterations']} | {c['inner_iterations']} | "
                       f"{per_iter(tc, c)} | {tc / ta:.1f} | "
-                      f"{a['cost']['robust_algorithm1']:.4g} | {b['cost']['robust_algorithm1']:.4g} | "
+                      f"{a['cost']['robust_algorithm1']:.4g} | "
+                      f"{b['cost']['robust_algorithm1']:.4g} | "
                       f"{c['cost']['robust_algorithm1']:.4g} |", flush=True)
 
 

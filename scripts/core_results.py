@@ -30,7 +30,8 @@ def main():
                   (name, problem, ["--method=dirtrel", "--robust_rule=paper"]),
                   (name, problem, ["--method=dirtrel", "--robust_rule=support"]),
                   (name, problem, ["--method=dirtrel", "--robust_rule=paper"] + PROJECTED)]
-    print("| problem | method | rule | inner solver | integrator | N | converged | T (s) | outer | inner | "
+    print("| problem | method | rule | inner solver | integrator | N | converged | T (s) | "
+          "outer | inner | "
           "max defect | max abs(u) | max abs(u_i), i >= 2 | l_W (Algorithm 1) | "
           "solve time (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")

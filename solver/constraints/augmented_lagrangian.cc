@@ -139,9 +139,10 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
           SolveProjectedLm(&problem, options.projection, projected_options);
       inner = summary.iterations();
       if (options.ceres_progress) {
-        std::printf("  projected LM: %s after %d successful / %d unsuccessful steps, F %.9e -> %.9e\n",
-                    summary.message.c_str(), summary.successful_steps,
-                    summary.unsuccessful_steps, summary.initial_cost, summary.final_cost);
+        std::printf(
+            "  projected LM: %s after %d successful / %d unsuccessful steps, F %.9e -> %.9e\n",
+            summary.message.c_str(), summary.successful_steps, summary.unsuccessful_steps,
+            summary.initial_cost, summary.final_cost);
       }
       inner_converged = summary.converged;
       if (summary.failed && inner == 0) failure = summary.message;

@@ -31,7 +31,9 @@ class ParameterValues {
   }
   std::vector<double> Get() const {
     std::vector<double> v;
-    for (size_t k = 0; k < blocks_.size(); ++k) v.insert(v.end(), blocks_[k], blocks_[k] + sizes_[k]);
+    for (size_t k = 0; k < blocks_.size(); ++k) {
+      v.insert(v.end(), blocks_[k], blocks_[k] + sizes_[k]);
+    }
     return v;
   }
   void Set(const std::vector<double>& v) const {
@@ -184,7 +186,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     for (size_t k = 0; k < free_index.size(); ++k) dy[Eigen::Index(k)] = dz[free_index[k]];
     const Eigen::VectorXd dp = dependent_lu.solve(-(C_y * dy));
     Eigen::VectorXd out = dz;
-    for (size_t k = 0; k < dependent_index.size(); ++k) out[dependent_index[k]] = dp[Eigen::Index(k)];
+    for (size_t k = 0; k < dependent_index.size(); ++k) {
+      out[dependent_index[k]] = dp[Eigen::Index(k)];
+    }
     return out;
   };
   Eigen::VectorXd rhs(n + m), g, undamped_diagonal(n), damping(n);
@@ -207,7 +211,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       }
     }
     for (Eigen::Index i = 0; i < m; ++i) {
-      for (RowMajorMatrix::InnerIterator it(C, i); it; ++it) t.emplace_back(n + i, it.col(), it.value());
+      for (RowMajorMatrix::InnerIterator it(C, i); it; ++it) {
+        t.emplace_back(n + i, it.col(), it.value());
+      }
       t.emplace_back(n + i, n + i, -kQuasiDefiniteDelta);
     }
     kkt.resize(n + m, n + m);

@@ -9,6 +9,7 @@
 #include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 
+#include "solver/constraints/parameter_snapshot.h"
 #include "solver/constraints/projected_levenberg_marquardt.h"
 #include "solver/interrupt.h"
 
@@ -21,29 +22,6 @@ class StopCallback : public ceres::IterationCallback {
     return StopRequested() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
 };
-
-// All parameter values of the problem, in block order.
-std::vector<double> Snapshot(ceres::Problem& problem) {
-  std::vector<double*> blocks;
-  problem.GetParameterBlocks(&blocks);
-  std::vector<double> values;
-  for (double* b : blocks) {
-    const int n = problem.ParameterBlockSize(b);
-    values.insert(values.end(), b, b + n);
-  }
-  return values;
-}
-
-void Restore(ceres::Problem& problem, const std::vector<double>& values) {
-  std::vector<double*> blocks;
-  problem.GetParameterBlocks(&blocks);
-  size_t k = 0;
-  for (double* b : blocks) {
-    const int n = problem.ParameterBlockSize(b);
-    std::copy(values.begin() + k, values.begin() + k + n, b);
-    k += n;
-  }
-}
 
 double MaxAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
   double m = 0.0;

@@ -12,6 +12,8 @@
 #include <ceres/cost_function.h>
 #include <ceres/crs_matrix.h>
 
+#include "solver/constraints/parameter_snapshot.h"
+
 namespace dirtrel {
 namespace {
 
@@ -22,32 +24,6 @@ constexpr double kMinMu = 1e-16, kMaxMu = 1e32;
 // The KKT solve's quasi-definite regularisation and its refinement steps.
 constexpr double kQuasiDefiniteDelta = 1e-10;
 constexpr int kRefinementSteps = 2;
-
-class ParameterValues {
- public:
-  explicit ParameterValues(ceres::Problem* problem) {
-    problem->GetParameterBlocks(&blocks_);
-    for (double* b : blocks_) sizes_.push_back(problem->ParameterBlockSize(b));
-  }
-  std::vector<double> Get() const {
-    std::vector<double> v;
-    for (size_t k = 0; k < blocks_.size(); ++k) {
-      v.insert(v.end(), blocks_[k], blocks_[k] + sizes_[k]);
-    }
-    return v;
-  }
-  void Set(const std::vector<double>& v) const {
-    size_t at = 0;
-    for (size_t k = 0; k < blocks_.size(); ++k) {
-      std::copy(v.begin() + long(at), v.begin() + long(at + size_t(sizes_[k])), blocks_[k]);
-      at += size_t(sizes_[k]);
-    }
-  }
-
- private:
-  std::vector<double*> blocks_;
-  std::vector<int> sizes_;
-};
 
 // F, r = [r_free; c] and J = [J; C] at the current parameter values (columns: the variable
 // blocks; rows: the free residual blocks, then the projected ones).
@@ -91,8 +67,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   }
   // One thread: with two, Problem::Evaluate's results differ in the last bits from run to run
   // (measured: the pendulum at N = 101 took 16500 and 16850 inner iterations in two identical
-  // runs, 17200 twice with one thread), and the solve must be reproducible. Evaluation is a
-  // small part of an iteration here; the KKT assembly and factorisation dominate.
+  // runs), and this solver's path is sensitive to them. (Runs still vary somewhat when the
+  // rest of the solve uses two threads; README, Results.) Evaluation is a small part of an
+  // iteration here; the KKT assembly and factorisation dominate.
   eval.num_threads = 1;
   // Rows: the free residual blocks, then the projected ones.
   int free_rows = 0, constraint_rows = 0;
@@ -151,7 +128,6 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     return std::sqrt(s);
   };
 
-  const ParameterValues values(problem);
   Evaluation current, trial;
   if (!project() || !Evaluate(problem, eval, &current)) {
     summary.failed = true;
@@ -159,7 +135,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     return summary;
   }
   summary.initial_cost = summary.final_cost = current.cost;
-  std::vector<double> saved = values.Get();
+  std::vector<double> saved = Snapshot(*problem);
 
   // The KKT matrix's lower triangle, with -delta I in the constraint block: a quasi-definite
   // approximation that LDL' factors in any ordering; iterative refinement against the exact
@@ -181,7 +157,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> dependent_lu;
   bool analysed_C_p = false;
   // dz with its dependent part replaced by the linearised projection's response to dy.
-  auto ConsistentStep = [&](const Eigen::VectorXd& dz) {
+  auto consistent_step = [&](const Eigen::VectorXd& dz) {
     Eigen::VectorXd dy(Eigen::Index(free_index.size()));
     for (size_t k = 0; k < free_index.size(); ++k) dy[Eigen::Index(k)] = dz[free_index[k]];
     const Eigen::VectorXd dp = dependent_lu.solve(-(C_y * dy));
@@ -284,7 +260,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the
       // projection). So dp is recomputed from dy alone: C_p dp = -C_y dy.
-      dz = ConsistentStep(sol.head(n));
+      dz = consistent_step(sol.head(n));
     }
     if (ldlt.info() != Eigen::Success || !dz.allFinite()) {
       if (!increase_damping()) {
@@ -310,7 +286,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       ++summary.successful_steps;
       const double change = current.cost - trial.cost;
       std::swap(current, trial);
-      saved = values.Get();
+      saved = Snapshot(*problem);
       summary.final_cost = current.cost;
       mu = std::max(kMinMu, mu * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3)));
       decrease_factor = 2.0;
@@ -321,7 +297,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       }
       form_model();
     } else {
-      values.Set(saved);
+      Restore(*problem, saved);
       if (!increase_damping()) {
         // Ceres reports its minimum trust region radius as convergence: no step decreases F.
         summary.converged = true;
@@ -331,7 +307,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     }
   }
   if (summary.message.empty()) summary.message = "maximum iterations";
-  values.Set(saved);
+  Restore(*problem, saved);
   return summary;
 }
 

@@ -79,19 +79,8 @@ bool ProjectLiftedVariables(const Problem& problem, const RobotModel& robot,
   } catch (const InputError&) {
     return false;
   }
-  const int N = vars.N(), np = funnel->packed_size(), ns = funnel->nx() * funnel->columns();
-  for (int i = 0; i < N; ++i) {
-    for (int k = 0; k < np; ++k) {
-      if (!std::isfinite(exact.P(i)[k])) return false;
-    }
-    for (int k = 0; k < ns; ++k) {
-      if (!std::isfinite(exact.S(i)[k])) return false;
-    }
-  }
-  for (int i = 0; i < N; ++i) {
-    std::copy(exact.P(i), exact.P(i) + np, funnel->P(i));
-    std::copy(exact.S(i), exact.S(i) + ns, funnel->S(i));
-  }
+  if (!exact.AllFinite()) return false;
+  funnel->CopyValuesFrom(exact);
   return true;
 }
 

@@ -4,6 +4,8 @@
 #ifndef DIRTREL_SOLVER_TRANSCRIPTION_FUNNEL_VARIABLES_H_
 #define DIRTREL_SOLVER_TRANSCRIPTION_FUNNEL_VARIABLES_H_
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +44,19 @@ class FunnelVariables {
   void SetS(int i, const Eigen::MatrixXd& s) {
     Eigen::Map<RowMajorMatrix>(
         S(i), nx_, columns_) = s;
+  }
+
+  bool AllFinite() const {
+    const auto finite = [](const std::vector<double>& v) {
+      return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+    };
+    return finite(P_) && finite(S_);
+  }
+  // Copies the values of `other` (same dimensions) into this object's storage, which stays
+  // where it is: P(i) and S(i) are Ceres parameter blocks.
+  void CopyValuesFrom(const FunnelVariables& other) {
+    std::copy(other.P_.begin(), other.P_.end(), P_.begin());
+    std::copy(other.S_.begin(), other.S_.end(), S_.begin());
   }
 
  private:

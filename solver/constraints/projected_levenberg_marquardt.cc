@@ -12,6 +12,7 @@
 #include <ceres/cost_function.h>
 #include <ceres/crs_matrix.h>
 
+#include "solver/constraints/parameter_order.h"
 #include "solver/constraints/parameter_snapshot.h"
 
 namespace dirtrel {
@@ -58,17 +59,11 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
                                     const ProjectedLmOptions& options) {
   ProjectedLmSummary summary;
   ceres::Problem::EvaluateOptions eval;
-  {
-    std::vector<double*> all;
-    problem->GetParameterBlocks(&all);
-    for (double* b : all) {
-      if (!problem->IsParameterBlockConstant(b)) eval.parameter_blocks.push_back(b);
-    }
-  }
+  // Columns in residual order, not address order (parameter_order.h): repeatable runs.
+  eval.parameter_blocks = VariableBlocksInResidualOrder(*problem);
   // One thread: with two, Problem::Evaluate's results differ in the last bits from run to run
   // (measured: the pendulum at N = 101 took 16500 and 16850 inner iterations in two identical
-  // runs), and this solver's path is sensitive to them. (Runs still vary somewhat when the
-  // rest of the solve uses two threads; README, Results.) Evaluation is a small part of an
+  // runs), and this solver's path is sensitive to them. Evaluation is a small part of an
   // iteration here; the KKT assembly and factorisation dominate.
   eval.num_threads = 1;
   // Rows: the free residual blocks, then the projected ones.

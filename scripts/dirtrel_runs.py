@@ -9,10 +9,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 # DIRTREL with the projected inner solver, on one thread. Its path is sensitive to the last bits
-# of its start, and with two threads a run is not bit-repeatable (Ceres sums the cost over
-# threads in a scheduling-dependent order, e.g. in the DIRTRAN warm start). Measured: cart-pole
-# N = 51 gave 801 instead of 778 inner iterations in 1 of 4 concurrent runs with two threads,
-# and 798 in all 4 with one.
+# of its start. With two threads Ceres adds up the cost and gradient of the DIRTRAN warm start
+# per thread, in an order that depends on scheduling; with one, the whole run is repeatable
+# (the projected LM lays out its columns in residual order, parameter_order.h).
 PROJECTED = ["--inner_solver=projected", "--threads=1"]
 
 

@@ -2,10 +2,13 @@
 """DIRTRAN against DIRTREL on the paper's pendulum and cart-pole for several N: wall time,
 outer and inner iterations, time per inner iteration, and the DIRTREL/DIRTRAN ratio, as the
 README's table. DIRTREL runs twice, with each inner solver (--inner_solver=ceres, the default,
-and --inner_solver=projected). Also runs dirtrel_benchmark for the stride table and the per-iteration split.
+and --inner_solver=projected). Then the same N again by mesh refinement: DIRTREL at each N
+warm-started (--initial_guess) from DIRTREL's solution at the previous N. Also runs
+dirtrel_benchmark for the stride table and the per-iteration split.
 
 Usage: scripts/benchmark_dirtrel.py [--build build] [--knots 51,101,201,401]
-                                    [--skip_table] [--skip_micro] [--skip_linear12]
+                                    [--skip_table] [--skip_refinement] [--skip_micro]
+                                    [--skip_linear12]
 
 Both methods run in the same invocation of this script, one after the other, on the same
 machine state. DIRTREL's time is that of its own solve (solution.json's dirtrel_seconds); its
@@ -26,12 +29,16 @@ def main():
     ap.add_argument("--knots", default="51,101,201,401")
     ap.add_argument("--problems", default="pendulum,cartpole")
     ap.add_argument("--skip_table", action="store_true", help="only the dirtrel_benchmark runs")
-    ap.add_argument("--skip_micro", action="store_true", help="only the solve table")
+    ap.add_argument("--skip_refinement", action="store_true",
+                    help="skip the mesh-refinement table")
+    ap.add_argument("--skip_micro", action="store_true", help="skip the dirtrel_benchmark runs")
     ap.add_argument("--skip_linear12", action="store_true",
                     help="skip the nx = 12 solves with both inner solvers")
     args = ap.parse_args()
     if not args.skip_table:
         solve_table(args)
+    if not args.skip_refinement:
+        refinement_table(args)
     if not args.skip_micro:
         micro_benchmarks(args.build)
     if not args.skip_linear12:
@@ -53,6 +60,33 @@ def linear12_solves(build):
             print(f"| {inner} | {str(s['converged']).lower()} | {s['outer_iterations']} | "
                   f"{s['inner_iterations']} | {t:.1f} | {1e3 * t / max(1, s['inner_iterations']):.1f} | "
                   f"{s['cost']['robust_algorithm1']:.4g} |", flush=True)
+
+
+def refinement_table(args):
+    """Mesh refinement: DIRTREL (default inner solver) at the first N as usual (DIRTRAN warm
+    start), then at each further N from the previous N's DIRTREL solution, interpolated
+    (--initial_guess; no DIRTRAN run). 'chain s' adds up the solves so far."""
+    knots = [int(k) for k in args.knots.split(",")]
+    print("\n| problem | N | warm start | converged | outer | inner | solve s | chain s | T (s) | "
+          "l_W |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in args.problems.split(","):
+            problem = os.path.join(ROOT, "data", "problems", name + ".yaml")
+            previous, chain = None, 0.0
+            for n in knots:
+                out = os.path.join(tmp, f"{name}{n}")
+                flags = ["--method=dirtrel", f"--knots={n}"]
+                if previous:
+                    flags.append("--initial_guess=" + os.path.join(previous[1], "solution.json"))
+                s = solve(args.build, problem, out, flags)
+                chain += s["solve_seconds"]
+                start = f"DIRTREL N = {previous[0]}" if previous else "DIRTRAN"
+                print(f"| {name} | {n} | {start} | {str(s['converged']).lower()} | "
+                      f"{s['outer_iterations']} | {s['inner_iterations']} | "
+                      f"{s['solve_seconds']:.3f} | {chain:.3f} | {s['h'] * (n - 1):.4f} | "
+                      f"{s['cost']['robust_algorithm1']:.4g} |", flush=True)
+                previous = (n, out)
 
 
 def micro_benchmarks(build):

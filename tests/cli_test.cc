@@ -134,6 +134,35 @@ TEST(Cli, NotConvergedStillWritesTheBestIterate) {
   EXPECT_GT(s.max_violation, 1e-6);
 }
 
+// A solve that runs out of outer iterations says what to try next: here (one outer iteration)
+// the constraints are still violated, so more iterations.
+TEST(Cli, NotConvergedSolveSaysWhatToTry) {
+  const std::string out = TempDir("dirtrel_budget");
+  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
+                                "/data/problems/pendulum.yaml --method=dirtrel "
+                                "--max_iterations=1 --noplot --out=" + out);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("not converged: " + out + "/solution.json holds the best iterate"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("The constraints are still violated"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("raise\n  --max_iterations"), std::string::npos) << r.output;
+}
+
+// Feasible (violation 1.2e-2 within a loose 2e-2) but the one inner solve stopped at its
+// iteration cap: not converged, and the hint for DIRTREL's stalls.
+TEST(Cli, FeasibleButNotConvergedDirtrelSuggestsRefinement) {
+  const std::string out = TempDir("dirtrel_stall");
+  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
+                                "/data/problems/pendulum.yaml --method=dirtrel "
+                                "--tolerance=2e-2 --max_iterations=1 --noplot --out=" + out);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_LE(ReadSolutionJson(out + "/solution.json").max_violation, 2e-2);
+  EXPECT_NE(r.output.find("Feasible but not optimal"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("as\n  --initial_guess (mesh refinement)"), std::string::npos)
+      << r.output;
+}
+
 // --robust_rule overrides the problem file's robust.rule (paper); solution.json records it.
 TEST(Cli, RobustRuleFlagSelectsTheRule) {
   const std::string out = TempDir("rule");

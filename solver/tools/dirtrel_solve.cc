@@ -162,6 +162,26 @@ int ListRobots() {
   return kExitConverged;
 }
 
+// What to try after a solve that ran out of outer iterations (README, Results, "Speed").
+void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solution& s,
+                           const std::string& json) {
+  std::printf("not converged: %s holds the best iterate (\"converged\": false).\n",
+              json.c_str());
+  if (s.max_violation > problem.solver.tolerance) {
+    std::printf("  The constraints are still violated (max %.2e > tolerance %.2e): raise\n"
+                "  --max_iterations, or start from a better --initial_guess.\n",
+                s.max_violation, problem.solver.tolerance);
+  } else if (problem.method == dirtrel::Method::kDirtrel) {
+    std::printf(
+        "  Feasible but not optimal: DIRTREL can stall like this, more often at large N. Try\n"
+        "  solving at a smaller --knots first and passing that solution.json as\n"
+        "  --initial_guess (mesh refinement), or --inner_solver=projected; README, Results.\n");
+  } else {
+    std::printf("  Feasible but not optimal: raise --max_iterations, or start from a better\n"
+                "  --initial_guess.\n");
+  }
+}
+
 int Run() {
   if (FLAGS_list_robots) return ListRobots();
   if (FLAGS_problem.empty()) {
@@ -224,6 +244,7 @@ int Run() {
   std::printf("wrote %s, %s/trajectory.csv%s\n", json.c_str(), out_dir.c_str(),
               plotted ? (", " + out_dir + "/trajectory.png").c_str() : "");
   if (FLAGS_plot && !plotted) std::fprintf(stderr, "warning: no plot: %s\n", plot_message.c_str());
+  if (!s.converged && s.status == "max_iterations") PrintNotConvergedHint(problem, s, json);
   return s.converged ? kExitConverged : kExitNotConverged;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include <ceres/cost_function.h>
 #include <ceres/crs_matrix.h>
 
+#include "solver/constraints/kkt_assembly.h"
 #include "solver/constraints/parameter_order.h"
 #include "solver/constraints/parameter_snapshot.h"
 
@@ -138,11 +140,34 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   // approximation that LDL' factors in any ordering; iterative refinement against the exact
   // matrix (delta = 0) removes the O(delta) error. The damping mu D is written into its
   // diagonal in place for each trial.
-  using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-  Eigen::SparseMatrix<double> kkt;
-  RowMajorMatrix J, C;
+  KktAssembly assembly = [&] {
+    std::unordered_map<const double*, int> offset;
+    int at = 0;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      offset[eval.parameter_blocks[k]] = at;
+      at += sizes[k];
+    }
+    std::vector<KktAssembly::Block> blocks;
+    std::vector<double*> used;
+    int row = 0;
+    for (ceres::ResidualBlockId id : eval.residual_blocks) {
+      KktAssembly::Block b;
+      b.first_row = row;
+      b.rows = problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+      problem->GetParameterBlocksForResidualBlock(id, &used);
+      for (double* u : used) {
+        const auto it = offset.find(u);
+        if (it == offset.end()) continue;  // constant
+        for (int j = 0; j < problem->ParameterBlockSize(u); ++j) b.columns.push_back(it->second + j);
+      }
+      row += b.rows;
+      blocks.push_back(std::move(b));
+    }
+    return KktAssembly(int(n), free_rows, int(m), std::move(blocks), kQuasiDefiniteDelta);
+  }();
+  Eigen::SparseMatrix<double>& kkt = assembly.matrix();
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
-  Eigen::Index analysed_nonzeros = -1;
+  ldlt.analyzePattern(kkt);
   // C = [C_y C_p] split by column (C_p is square and invertible), and LU of C_p.
   std::vector<Eigen::Index> free_index, dependent_index, column_position(static_cast<size_t>(n), 0);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -164,37 +189,17 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     }
     return out;
   };
-  Eigen::VectorXd rhs(n + m), g, undamped_diagonal(n), damping(n);
+  Eigen::VectorXd rhs(n + m), g, jtj_diagonal, undamped_diagonal(n), damping(n);
   auto form_model = [&] {
-    const auto all = current.Jacobian();
-    J = all.topRows(free_rows);
-    C = all.bottomRows(m);
     // H + C'C: adding C'C changes no solution (C dz = 0 there, so it only shifts nu) but makes
     // the leading block positive definite on the dependent columns too (C_p is invertible),
     // so that with -delta I below the matrix is quasi-definite.
-    const Eigen::SparseMatrix<double> H = J.transpose() * J;
-    const Eigen::SparseMatrix<double> HC = H + Eigen::SparseMatrix<double>(C.transpose() * C);
-    g = J.transpose() * current.r().head(free_rows);
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(size_t(HC.nonZeros() / 2 + C.nonZeros() + n + m));
-    for (Eigen::Index j = 0; j < n; ++j) {
-      t.emplace_back(j, j, 0.0);  // every column structurally on the diagonal
-      for (Eigen::SparseMatrix<double>::InnerIterator it(HC, j); it; ++it) {
-        if (it.row() >= j) t.emplace_back(it.row(), j, it.value());
-      }
-    }
-    for (Eigen::Index i = 0; i < m; ++i) {
-      for (RowMajorMatrix::InnerIterator it(C, i); it; ++it) {
-        t.emplace_back(n + i, it.col(), it.value());
-      }
-      t.emplace_back(n + i, n + i, -kQuasiDefiniteDelta);
-    }
-    kkt.resize(n + m, n + m);
-    kkt.setFromTriplets(t.begin(), t.end());
+    assembly.Fill(current.jacobian, current.residuals.data(), &g, &jtj_diagonal);
     for (Eigen::Index j = 0; j < n; ++j) {
       // In a compressed lower triangle the diagonal is each column's first entry.
       undamped_diagonal[j] = kkt.valuePtr()[kkt.outerIndexPtr()[j]];
-      damping[j] = is_free[j] > 0.0 ? std::clamp(H.coeff(j, j), kMinDiagonal, kMaxDiagonal) : 0.0;
+      damping[j] = is_free[j] > 0.0 ? std::clamp(jtj_diagonal[j], kMinDiagonal, kMaxDiagonal)
+                                    : 0.0;
     }
     // The linearised constraint is C dz = 0, not -c: the projection defines p, and whatever c
     // it leaves (rounding, or a linearisation that differs from the defect's in the last
@@ -205,10 +210,13 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     rhs.tail(m).setZero();
     {
       std::vector<Eigen::Triplet<double>> cy, cp;
-      for (Eigen::Index i = 0; i < m; ++i) {
-        for (RowMajorMatrix::InnerIterator it(C, i); it; ++it) {
-          const Eigen::Index j = it.col();
-          (is_free[j] > 0.0 ? cy : cp).emplace_back(i, column_position[size_t(j)], it.value());
+      const ceres::CRSMatrix& jac = current.jacobian;
+      for (int i = 0; i < int(m); ++i) {
+        const size_t row = size_t(free_rows + i);
+        for (int k = jac.rows[row]; k < jac.rows[row + 1]; ++k) {
+          const Eigen::Index j = jac.cols[size_t(k)];
+          (is_free[j] > 0.0 ? cy : cp)
+              .emplace_back(i, column_position[size_t(j)], jac.values[size_t(k)]);
         }
       }
       C_y.resize(m, Eigen::Index(free_index.size()));
@@ -220,10 +228,6 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
         analysed_C_p = true;
       }
       dependent_lu.factorize(C_p);
-    }
-    if (kkt.nonZeros() != analysed_nonzeros) {
-      ldlt.analyzePattern(kkt);
-      analysed_nonzeros = kkt.nonZeros();
     }
   };
   form_model();
@@ -273,7 +277,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       summary.message = "parameter tolerance";
       break;
     }
-    const Eigen::VectorXd Jdz = J * dz;
+    const Eigen::VectorXd Jdz = current.Jacobian().topRows(free_rows) * dz;
     const double predicted = -(g.dot(dz) + 0.5 * Jdz.squaredNorm());
 
     add_step(dz);

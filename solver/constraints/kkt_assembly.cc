@@ -1,0 +1,111 @@
+#include "solver/constraints/kkt_assembly.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace dirtrel {
+
+KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
+                         std::vector<Block> blocks, double delta)
+    : n_(num_columns),
+      free_rows_(free_rows),
+      m_(constraint_rows),
+      delta_(delta),
+      local_(size_t(num_columns), -1) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < n_ + m_; ++j) t.emplace_back(j, j, 0.0);
+  for (Block& b : blocks) {
+    Layout l;
+    l.constraint = b.first_row >= free_rows_;
+    for (int a : b.columns) {
+      for (int c : b.columns) {
+        if (a >= c) t.emplace_back(a, c, 0.0);
+      }
+      if (l.constraint) {
+        for (int i = 0; i < b.rows; ++i) t.emplace_back(n_ + b.first_row - free_rows_ + i, a, 0.0);
+      }
+    }
+    l.block = std::move(b);
+    layout_.push_back(std::move(l));
+  }
+  kkt_.resize(n_ + m_, n_ + m_);
+  kkt_.setFromTriplets(t.begin(), t.end());
+  kkt_.makeCompressed();
+  auto index_of = [&](int row, int col) {
+    const int* begin = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[col];
+    const int* end = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[col + 1];
+    return int(std::lower_bound(begin, end, row) - kkt_.innerIndexPtr());
+  };
+  for (Layout& l : layout_) {
+    const std::vector<int>& cols = l.block.columns;
+    const size_t nc = cols.size();
+    l.gram_index.assign(nc * nc, -1);
+    for (size_t a = 0; a < nc; ++a) {
+      for (size_t c = 0; c < nc; ++c) {
+        if (cols[a] >= cols[c]) l.gram_index[a * nc + c] = index_of(cols[a], cols[c]);
+      }
+    }
+    if (l.constraint) {
+      l.jacobian_index.resize(size_t(l.block.rows) * nc);
+      for (int i = 0; i < l.block.rows; ++i) {
+        for (size_t a = 0; a < nc; ++a) {
+          l.jacobian_index[size_t(i) * nc + a] =
+              index_of(n_ + l.block.first_row - free_rows_ + i, cols[a]);
+        }
+      }
+    }
+  }
+}
+
+void KktAssembly::Fill(const ceres::CRSMatrix& jacobian, const double* residuals,
+                       Eigen::VectorXd* g, Eigen::VectorXd* jtj_diagonal) {
+  double* values = kkt_.valuePtr();
+  std::fill(values, values + kkt_.nonZeros(), 0.0);
+  g->setZero(n_);
+  jtj_diagonal->setZero(n_);
+  for (const Layout& l : layout_) {
+    const Block& b = l.block;
+    const int nc = int(b.columns.size());
+    for (int a = 0; a < nc; ++a) local_[size_t(b.columns[size_t(a)])] = a;
+    dense_.setZero(b.rows, nc);
+    for (int i = 0; i < b.rows; ++i) {
+      const int row = b.first_row + i;
+      for (int k = jacobian.rows[size_t(row)]; k < jacobian.rows[size_t(row) + 1]; ++k) {
+        const int a = local_[size_t(jacobian.cols[size_t(k)])];
+        if (a < 0) {
+          throw std::logic_error("KktAssembly: row " + std::to_string(row) + " has column " +
+                                 std::to_string(jacobian.cols[size_t(k)]) +
+                                 " outside its block's columns");
+        }
+        dense_(i, a) = jacobian.values[size_t(k)];
+      }
+    }
+    gram_.noalias() = dense_.transpose() * dense_;
+    for (int a = 0; a < nc; ++a) {
+      for (int c = 0; c < nc; ++c) {
+        const int at = l.gram_index[size_t(a) * size_t(nc) + size_t(c)];
+        if (at >= 0) values[at] += gram_(a, c);
+      }
+    }
+    if (l.constraint) {
+      for (int i = 0; i < b.rows; ++i) {
+        for (int a = 0; a < nc; ++a) {
+          values[l.jacobian_index[size_t(i) * size_t(nc) + size_t(a)]] += dense_(i, a);
+        }
+      }
+    } else {
+      const Eigen::Map<const Eigen::VectorXd> r(residuals + b.first_row, b.rows);
+      const Eigen::VectorXd jr = dense_.transpose() * r;
+      for (int a = 0; a < nc; ++a) {
+        (*g)[b.columns[size_t(a)]] += jr[a];
+        (*jtj_diagonal)[b.columns[size_t(a)]] += gram_(a, a);
+      }
+    }
+    for (int a = 0; a < nc; ++a) local_[size_t(b.columns[size_t(a)])] = -1;
+  }
+  for (int i = 0; i < m_; ++i) values[kkt_.outerIndexPtr()[n_ + i]] = -delta_;
+}
+
+}  // namespace dirtrel

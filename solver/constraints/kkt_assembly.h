@@ -1,0 +1,61 @@
+// The KKT matrix of the projected LM (projected_levenberg_marquardt.h), assembled block by
+// block on a sparsity pattern that is built once.
+//
+// For a Jacobian [J; C] (J: the free rows, C: the constraint rows) the lower triangle of
+//     [ J'J + C'C   C'        ]
+//     [ C           -delta I  ]
+// Every residual block contributes a dense Gram matrix J_b' J_b on its own columns. Eigen's
+// sparse product J' * J, the triplet list and the pattern analysis were rebuilt after every
+// accepted step before; at nx = 12 that was about half of an iteration (perf).
+#ifndef DIRTREL_SOLVER_CONSTRAINTS_KKT_ASSEMBLY_H_
+#define DIRTREL_SOLVER_CONSTRAINTS_KKT_ASSEMBLY_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <ceres/crs_matrix.h>
+
+namespace dirtrel {
+
+class KktAssembly {
+ public:
+  // One residual block: its rows [first_row, first_row + rows) of [J; C] and the columns its
+  // Jacobian may fill. Blocks must not share rows.
+  struct Block {
+    int first_row = 0;
+    int rows = 0;
+    std::vector<int> columns;
+  };
+
+  // `free_rows` rows of J, then `constraint_rows` rows of C; `num_columns` variables.
+  KktAssembly(int num_columns, int free_rows, int constraint_rows, std::vector<Block> blocks,
+              double delta);
+
+  // The values from `jacobian` ([J; C], every nonzero inside its block's columns); also
+  // g = J' r for the first free_rows entries of `residuals`, and diag(J'J).
+  void Fill(const ceres::CRSMatrix& jacobian, const double* residuals, Eigen::VectorXd* g,
+            Eigen::VectorXd* jtj_diagonal);
+
+  // Column-major lower triangle, (n + m) x (n + m); its pattern never changes, and each
+  // column's first stored entry is its diagonal.
+  Eigen::SparseMatrix<double>& matrix() { return kkt_; }
+
+ private:
+  struct Layout {
+    Block block;
+    bool constraint = false;
+    std::vector<int> gram_index;    // rows x rows of the Gram matrix -> value index, or -1
+    std::vector<int> jacobian_index;  // (constraint blocks) rows x columns -> value index
+  };
+  int n_, free_rows_, m_;
+  double delta_;
+  std::vector<Layout> layout_;
+  Eigen::SparseMatrix<double> kkt_;
+  std::vector<int> local_;  // column -> position in the current block, else -1
+  Eigen::MatrixXd dense_, gram_;
+};
+
+}  // namespace dirtrel
+
+#endif  // DIRTREL_SOLVER_CONSTRAINTS_KKT_ASSEMBLY_H_

@@ -1,0 +1,80 @@
+// KktAssembly against the KKT matrix formed the straightforward way, with Eigen's sparse
+// products: [J'J + C'C, C'; C, -delta I] (lower triangle), g = J'r and diag(J'J).
+#include "solver/constraints/kkt_assembly.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace dirtrel {
+namespace {
+
+TEST(KktAssemblyTest, MatchesTheSparseProductsOnABlockStructuredJacobian) {
+  // 7 columns; blocks overlap in columns (like knots sharing x_i) but not in rows. The first
+  // three blocks are J (5 rows), the last two C (3 rows).
+  const int n = 7, free_rows = 5, m = 3;
+  std::vector<KktAssembly::Block> blocks = {
+      {0, 2, {0, 1, 2}}, {2, 1, {2, 3}}, {3, 2, {6, 4, 5}}, {5, 2, {1, 3, 4}}, {7, 1, {5, 6}}};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  ceres::CRSMatrix crs;
+  crs.num_rows = free_rows + m;
+  crs.num_cols = n;
+  crs.rows.push_back(0);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(free_rows + m, n);
+  for (const auto& b : blocks) {
+    for (int i = 0; i < b.rows; ++i) {
+      for (int c : b.columns) {
+        const double v = u(rng);
+        dense(b.first_row + i, c) = v;
+        crs.cols.push_back(c);
+        crs.values.push_back(v);
+      }
+      crs.rows.push_back(int(crs.cols.size()));
+    }
+  }
+  Eigen::VectorXd r(free_rows + m);
+  for (int i = 0; i < r.size(); ++i) r[i] = u(rng);
+  const double delta = 1e-3;
+
+  KktAssembly assembly(n, free_rows, m, blocks, delta);
+  Eigen::VectorXd g, jtj_diagonal;
+  // Twice: the second fill must not accumulate onto the first.
+  assembly.Fill(crs, r.data(), &g, &jtj_diagonal);
+  assembly.Fill(crs, r.data(), &g, &jtj_diagonal);
+
+  const Eigen::MatrixXd J = dense.topRows(free_rows), C = dense.bottomRows(m);
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(n + m, n + m);
+  expected.topLeftCorner(n, n) = J.transpose() * J + C.transpose() * C;
+  expected.bottomLeftCorner(m, n) = C;
+  expected.bottomRightCorner(m, m) = -delta * Eigen::MatrixXd::Identity(m, m);
+  const Eigen::MatrixXd lower = expected.triangularView<Eigen::Lower>();
+  const Eigen::MatrixXd got = Eigen::MatrixXd(assembly.matrix());
+  // Sums of a few products of numbers below 2 in magnitude: rounding is below 1e-13.
+  EXPECT_LT((got - lower).cwiseAbs().maxCoeff(), 1e-13) << "got\n" << got << "\nexpected\n"
+                                                        << lower;
+  EXPECT_LT((g - J.transpose() * r.head(free_rows)).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((jtj_diagonal - (J.transpose() * J).diagonal()).cwiseAbs().maxCoeff(), 1e-13);
+  // Each column's first stored entry is its diagonal (the solver writes the damping there).
+  const auto& kkt = assembly.matrix();
+  for (int j = 0; j < n + m; ++j) {
+    EXPECT_EQ(kkt.innerIndexPtr()[kkt.outerIndexPtr()[j]], j) << "column " << j;
+  }
+}
+
+TEST(KktAssemblyTest, AnEntryOutsideItsBlockIsAnError) {
+  std::vector<KktAssembly::Block> blocks = {{0, 1, {0}}};
+  KktAssembly assembly(2, 1, 0, blocks, 1e-3);
+  ceres::CRSMatrix crs;
+  crs.num_rows = 1;
+  crs.num_cols = 2;
+  crs.rows = {0, 1};
+  crs.cols = {1};  // column 1 is not block 0's
+  crs.values = {1.0};
+  const double r = 0.0;
+  Eigen::VectorXd g, d;
+  EXPECT_THROW(assembly.Fill(crs, &r, &g, &d), std::logic_error);
+}
+
+}  // namespace
+}  // namespace dirtrel

@@ -134,13 +134,18 @@ TEST(Cli, NotConvergedStillWritesTheBestIterate) {
   EXPECT_GT(s.max_violation, 1e-6);
 }
 
-// A solve that runs out of outer iterations says what to try next: here (one outer iteration)
-// the constraints are still violated, so more iterations.
+// DIRTREL on the pendulum with one outer iteration and `flags`, into `out`: not converged.
+RunResult OneOuterIterationOfDirtrel(const std::string& out, const std::string& flags) {
+  return RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
+                   "/data/problems/pendulum.yaml --method=dirtrel --max_iterations=1 --noplot " +
+                   flags + " --out=" + out);
+}
+
+// A solve that runs out of outer iterations says what to try next: here the constraints are
+// still violated, so more iterations.
 TEST(Cli, NotConvergedSolveSaysWhatToTry) {
   const std::string out = TempDir("dirtrel_budget");
-  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
-                                "/data/problems/pendulum.yaml --method=dirtrel "
-                                "--max_iterations=1 --noplot --out=" + out);
+  const RunResult r = OneOuterIterationOfDirtrel(out, "");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("not converged: " + out + "/solution.json holds the best iterate"),
             std::string::npos)
@@ -153,9 +158,7 @@ TEST(Cli, NotConvergedSolveSaysWhatToTry) {
 // iteration cap: not converged, and the hint for DIRTREL's stalls.
 TEST(Cli, FeasibleButNotConvergedDirtrelSuggestsRefinement) {
   const std::string out = TempDir("dirtrel_stall");
-  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
-                                "/data/problems/pendulum.yaml --method=dirtrel "
-                                "--tolerance=2e-2 --max_iterations=1 --noplot --out=" + out);
+  const RunResult r = OneOuterIterationOfDirtrel(out, "--tolerance=2e-2");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_LE(ReadSolutionJson(out + "/solution.json").max_violation, 2e-2);
   EXPECT_NE(r.output.find("Feasible but not optimal"), std::string::npos) << r.output;

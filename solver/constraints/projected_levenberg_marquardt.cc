@@ -158,7 +158,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       for (double* u : used) {
         const auto it = offset.find(u);
         if (it == offset.end()) continue;  // constant
-        for (int j = 0; j < problem->ParameterBlockSize(u); ++j) b.columns.push_back(it->second + j);
+        for (int j = 0; j < problem->ParameterBlockSize(u); ++j) {
+          b.columns.push_back(it->second + j);
+        }
       }
       row += b.rows;
       blocks.push_back(std::move(b));

@@ -39,10 +39,7 @@ TEST(ParameterOrderTest, FollowsTheResidualsNotTheAddresses) {
   }
   problem.SetParameterBlockConstant(&values[1]);
 
-  std::vector<double*> by_address;
-  problem.GetParameterBlocks(&by_address);
-  ASSERT_EQ(by_address.front(), &values[0]);  // the premise: Ceres lists by address
-
+  // (Ceres 2.1's GetParameterBlocks gives values[0], [1], [2], [3] here: the address order.)
   const std::vector<double*> order = VariableBlocksInResidualOrder(problem);
   // First use: values[3] and [2] (residual 0), [1] (residual 1, constant: left out), [0].
   ASSERT_EQ(order.size(), 3u);

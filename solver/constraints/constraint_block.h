@@ -22,7 +22,8 @@ struct ConstraintBlock {
   std::vector<double> delta;   // barrier scales, one per component (inequalities)
   // Restored to c = 0 by the inner solver's projection after every step (DIRTREL's Riccati
   // and funnel defects, projected_levenberg_marquardt.h): a fixed weight rho, lambda = 0, and
-  // the outer loop's penalty and multiplier updates leave it alone.
+  // the outer loop's penalty and multiplier updates leave it alone (PenalizedProblem keeps it
+  // out of the list they act on).
   bool projected = false;
   std::function<bool(double* values)> evaluate;  // c or g, `size` values
 };

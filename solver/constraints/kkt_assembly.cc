@@ -97,9 +97,9 @@ void KktAssembly::Fill(const ceres::CRSMatrix& jacobian, const double* residuals
       }
     } else {
       const Eigen::Map<const Eigen::VectorXd> r(residuals + b.first_row, b.rows);
-      const Eigen::VectorXd jr = dense_.transpose() * r;
+      jr_.noalias() = dense_.transpose() * r;
       for (int a = 0; a < nc; ++a) {
-        (*g)[b.columns[size_t(a)]] += jr[a];
+        (*g)[b.columns[size_t(a)]] += jr_[a];
         (*jtj_diagonal)[b.columns[size_t(a)]] += gram_(a, a);
       }
     }

@@ -53,7 +53,8 @@ class KktAssembly {
   std::vector<Layout> layout_;
   Eigen::SparseMatrix<double> kkt_;
   std::vector<int> local_;  // column -> position in the current block, else -1
-  Eigen::MatrixXd dense_, gram_;
+  Eigen::MatrixXd dense_, gram_;  // scratch, reused by every block
+  Eigen::VectorXd jr_;
 };
 
 }  // namespace dirtrel

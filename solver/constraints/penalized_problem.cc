@@ -68,6 +68,7 @@ std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(
   block->lambda.assign(block->size, 0.0);
   block->evaluate = RawEvaluator(std::move(raw), blocks);
   constraints_.push_back(block);
+  penalized_.push_back(block);
   return block;
 }
 
@@ -118,8 +119,7 @@ ViolationReport PenalizedProblem::Violation() const {
 void PenalizedProblem::UpdateMultipliers() {
   std::vector<double> v;
   const bool barrier = state_->inequality_mode == InequalityMode::kBarrier;
-  for (auto& block : constraints_) {
-    if (block->projected) continue;
+  for (auto& block : penalized_) {
     if (barrier && block->kind == ConstraintKind::kInequality) continue;  // barriers have none
     v.resize(block->size);
     if (!block->evaluate(v.data())) continue;
@@ -134,9 +134,7 @@ void PenalizedProblem::UpdateMultipliers() {
 }
 
 void PenalizedProblem::SetPenalty(double rho) {
-  for (auto& block : constraints_) {
-    if (!block->projected) block->rho = rho;
-  }
+  for (auto& block : penalized_) block->rho = rho;
 }
 
 std::vector<ceres::ResidualBlockId> PenalizedProblem::SetProjected(
@@ -149,14 +147,16 @@ std::vector<ceres::ResidualBlockId> PenalizedProblem::SetProjected(
     std::fill(b.lambda.begin(), b.lambda.end(), 0.0);
     ids.push_back(constraint_ids_.at(size_t(k)));
   }
+  penalized_.erase(std::remove_if(penalized_.begin(), penalized_.end(),
+                                  [](const auto& b) { return b->projected; }),
+                   penalized_.end());
   return ids;
 }
 
 void PenalizedProblem::GrowPenalty(double factor, double threshold, double max_rho) {
   const bool barrier = state_->inequality_mode == InequalityMode::kBarrier;
   std::vector<double> v;
-  for (auto& block : constraints_) {
-    if (block->projected) continue;
+  for (auto& block : penalized_) {
     if (threshold < 0.0) {
       block->rho = std::min(max_rho, block->rho * factor);
       continue;
@@ -178,16 +178,12 @@ void PenalizedProblem::GrowPenalty(double factor, double threshold, double max_r
 
 double PenalizedProblem::MaxPenalty() const {
   double m = 0.0;
-  for (const auto& block : constraints_) {
-    if (!block->projected) m = std::max(m, block->rho);
-  }
+  for (const auto& block : penalized_) m = std::max(m, block->rho);
   return m;
 }
 
 void PenalizedProblem::ResetMultipliers() {
-  for (auto& block : constraints_) {
-    if (!block->projected) std::fill(block->lambda.begin(), block->lambda.end(), 0.0);
-  }
+  for (auto& block : penalized_) std::fill(block->lambda.begin(), block->lambda.end(), 0.0);
 }
 
 bool PenalizedProblem::EstimateEqualityMultipliers() {

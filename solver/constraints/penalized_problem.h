@@ -96,7 +96,8 @@ class PenalizedProblem {
   // lambda += rho c (equalities); lambda = max(0, lambda - rho g) (inequalities), with each
   // block's rho.
   void UpdateMultipliers();
-  // Every block's penalty weight (projected blocks keep theirs; so below).
+  // Every block's penalty weight (projected blocks keep theirs; so below: those updates act
+  // on the penalised blocks only).
   void SetPenalty(double rho);
   // Multiplies the penalty weight of every block whose violation exceeds `threshold` by
   // `factor` (at most max_rho): the penalty grows only where the constraint does not yield.
@@ -138,6 +139,9 @@ class PenalizedProblem {
   std::vector<CostTerm> costs_;
   std::vector<std::shared_ptr<ConstraintBlock>> constraints_;
   std::vector<ceres::ResidualBlockId> constraint_ids_;  // parallel to constraints_
+  // The blocks the outer loop's penalty and multiplier updates act on: every constraint block
+  // except the projected ones (SetProjected removes them).
+  std::vector<std::shared_ptr<ConstraintBlock>> penalized_;
 };
 
 }  // namespace dirtrel

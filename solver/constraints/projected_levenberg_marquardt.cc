@@ -38,9 +38,6 @@ struct Evaluation {
     return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(jacobian.values.size()),
             jacobian.rows.data(), jacobian.cols.data(), jacobian.values.data()};
   }
-  Eigen::Map<const Eigen::VectorXd> r() const {
-    return {residuals.data(), Eigen::Index(residuals.size())};
-  }
 };
 
 bool Evaluate(ceres::Problem* problem, const ceres::Problem::EvaluateOptions& options,

@@ -67,6 +67,8 @@ const char* ToString(InnerSolver solver) {
       return "projected";
     case InnerSolver::kCeres:
       return "ceres";
+    case InnerSolver::kAuto:
+      return "auto";
   }
   return "unknown";
 }
@@ -108,7 +110,8 @@ bool ParseInequalityMethod(const std::string& name, InequalityMethod* out) {
 }
 
 bool ParseInnerSolver(const std::string& name, InnerSolver* out) {
-  const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres};
+  const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres,
+                               InnerSolver::kAuto};
   return ParseEnum(name, values, out);
 }
 

@@ -25,8 +25,12 @@ enum class RobustRule { kPaper, kSupport };
 enum class InequalityMethod { kPenalty, kBarrier };
 // DIRTREL's inner solver: `ceres` (default) is ceres::Solve's LM with the Riccati and funnel
 // defects penalised like every other equality; `projected` is SolveProjectedLm, with P and S
-// restored by the exact recursions after every step and those defects held exactly.
-enum class InnerSolver { kProjected, kCeres };
+// restored by the exact recursions after every step and those defects held exactly; `auto`
+// starts with `ceres` and switches to the other solver when the outer loop stalls
+// (AugmentedLagrangianOptions::stall_outer_iterations), at most kAutoInnerSolverStages runs.
+enum class InnerSolver { kProjected, kCeres, kAuto };
+constexpr int kAutoInnerSolverStages = 3;     // ceres, projected, ceres
+constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before a switch
 
 const char* ToString(Integrator integrator);
 const char* ToString(Method method);

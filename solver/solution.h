@@ -50,7 +50,8 @@ struct Solution {
   double max_defect = 0.0;    // max_i ||x_{i+1} - f_h(x_i, u_i, 0)||_inf, state units
   double max_violation = 0.0; // max violation of every constraint, as the solver measures it
   bool converged = false;
-  std::string status;         // "converged", "max_iterations", "interrupted", "failed: ..."
+  std::string status;         // "converged", "max_iterations", "stalled" (auto: an earlier
+                              // run that stalled ended best), "interrupted", "failed: ..."
   int outer_iterations = 0;
   int inner_iterations = 0;
   double solve_seconds = 0.0;  // the whole solve, including a DIRTREL's DIRTRAN warm start
@@ -66,7 +67,10 @@ struct Solution {
   std::vector<std::string> state_names, input_names, disturbance_names;
   Eigen::MatrixXd D, E1, Q, R, QN, Ql, Rl, QNl;
   std::string robust_rule;    // "paper" or "support" (DIRTREL)
-  std::string inner_solver;   // "ceres" or "projected" (DIRTREL; empty for DIRTRAN)
+  std::string inner_solver;   // "ceres", "projected" or "auto" (DIRTREL; empty for DIRTRAN)
+  // DIRTREL: the inner solver of each augmented-Lagrangian run, in order (one entry unless
+  // inner_solver is "auto" and a run stalled).
+  std::vector<std::string> inner_solver_stages;
   std::vector<OuterIterationRecord> history;
 };
 

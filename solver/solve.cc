@@ -1,7 +1,10 @@
 #include "solver/solve.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "solver/dynamics/linearization.h"
 #include "solver/lqr/robust_cost.h"
@@ -31,18 +34,21 @@ struct DirtrelRun {
   AugmentedLagrangianResult result;
   FunnelVariables funnel;
   double nominal = 0.0, robust = 0.0;
+  std::vector<std::string> stages;  // the inner solver of each augmented-Lagrangian run
 };
 
-// DIRTREL on `vars` (in place), lifted P and S initialised by the exact recursions.
-DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
-                      TrajectoryVariables* vars, AugmentedLagrangianOptions al,
-                      const OuterIterationCallback& on_iteration) {
+// One DIRTREL augmented-Lagrangian run with `inner` (kCeres or kProjected) on `vars` (in
+// place), lifted P and S initialised by the exact recursions.
+DirtrelRun RunDirtrelWith(InnerSolver inner, const Problem& problem,
+                          std::shared_ptr<RobotModel> robot, TrajectoryVariables* vars,
+                          AugmentedLagrangianOptions al,
+                          const OuterIterationCallback& on_iteration) {
   std::unique_ptr<DirtrelProblem> d = MakeDirtrelProblem(problem, robot, vars);
   // The start is feasible for every defect (nominal from DIRTRAN or the guess, P and S by the
   // exact recursions): no feasibility phase.
   al.feasibility_phase = false;
   al.initial_rho = problem.solver.dirtrel_initial_rho;
-  if (problem.solver.dirtrel_inner_solver == InnerSolver::kProjected) {
+  if (inner == InnerSolver::kProjected) {
     // P and S become functions of the nominal trajectory: after every LM step the exact
     // recursions rewrite them, and their defects are the step's linear constraints
     // (projected_levenberg_marquardt.h) instead of penalties.
@@ -60,7 +66,76 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
   run.nominal = d->penalized->Objective("nominal");
   run.robust = d->penalized->Objective("robust");
   run.funnel = d->funnel;
+  run.stages = {ToString(inner)};
   return run;
+}
+
+// Whether run a ends better than run b: converged first, then lower violation (below the
+// tolerance counts as 0), then lower objective (the rule of the outer loop's best iterate).
+bool EndsBetter(const DirtrelRun& a, const DirtrelRun& b, double tolerance) {
+  if (a.result.converged != b.result.converged) return a.result.converged;
+  const double va = std::max(a.result.violation.max(), tolerance);
+  const double vb = std::max(b.result.violation.max(), tolerance);
+  if (va != vb) return va < vb;
+  return a.nominal + a.robust < b.nominal + b.robust;
+}
+
+// DIRTREL with the problem's inner solver. kAuto: `ceres` first; when a run stalls
+// (AugmentedLagrangianOptions::stall_outer_iterations), a fresh run with the other inner
+// solver continues from its best iterate, at most kAutoInnerSolverStages runs, each with the
+// whole outer-iteration budget. The counts and the history add up over the runs; the run
+// that ends best gives the result.
+DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
+                      TrajectoryVariables* vars, AugmentedLagrangianOptions al,
+                      const OuterIterationCallback& on_iteration) {
+  if (problem.solver.dirtrel_inner_solver != InnerSolver::kAuto) {
+    return RunDirtrelWith(problem.solver.dirtrel_inner_solver, problem, robot, vars, al,
+                          on_iteration);
+  }
+  DirtrelRun total, best;
+  TrajectoryVariables best_vars = *vars;
+  InnerSolver inner = InnerSolver::kCeres;
+  double seconds = 0.0;  // of the earlier runs: the records count on from them
+  for (int stage = 1; stage <= kAutoInnerSolverStages; ++stage) {
+    al.stall_outer_iterations = stage < kAutoInnerSolverStages ? kAutoStallOuterIterations : 0;
+    const std::string tag = std::string(ToString(inner)) + ":";
+    const int outer_before = total.result.outer_iterations;
+    auto continued = [&](OuterIterationRecord rec) {
+      rec.phase = tag + rec.phase;
+      rec.iteration += outer_before;
+      rec.seconds += seconds;
+      return rec;
+    };
+    auto tagged = [&](const OuterIterationRecord& rec) {
+      if (on_iteration) on_iteration(continued(rec));
+    };
+    DirtrelRun run = RunDirtrelWith(inner, problem, robot, vars, al, tagged);
+    for (const OuterIterationRecord& rec : run.result.history) {
+      total.result.history.push_back(continued(rec));
+    }
+    seconds += run.result.seconds;
+    total.result.outer_iterations += run.result.outer_iterations;
+    total.result.inner_iterations += run.result.inner_iterations;
+    total.stages.push_back(ToString(inner));
+    if (stage == 1 || EndsBetter(run, best, al.tolerance)) {
+      best = run;
+      best_vars = *vars;
+    }
+    if (run.result.status != "stalled") break;
+    inner = inner == InnerSolver::kCeres ? InnerSolver::kProjected : InnerSolver::kCeres;
+  }
+  *vars = best_vars;
+  const std::vector<OuterIterationRecord> history = std::move(total.result.history);
+  const int outer = total.result.outer_iterations, inner_iterations = total.result.inner_iterations;
+  total.result = best.result;
+  total.result.history = history;
+  total.result.outer_iterations = outer;
+  total.result.inner_iterations = inner_iterations;
+  total.result.seconds = seconds;
+  total.funnel = best.funnel;
+  total.nominal = best.nominal;
+  total.robust = best.robust;
+  return total;
 }
 
 }  // namespace
@@ -177,7 +252,10 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     s.QNl = problem.robust.QNl;
     s.robust_rule = ToString(problem.robust.rule);
   }
-  if (dirtrel) s.inner_solver = ToString(problem.solver.dirtrel_inner_solver);
+  if (dirtrel) {
+    s.inner_solver = ToString(problem.solver.dirtrel_inner_solver);
+    s.inner_solver_stages = robust_run.stages;
+  }
   if (std::isfinite(s.max_defect)) {
     EvaluateFeedbackAndFunnel(problem, *robot, vars, &s);
     if (dirtrel) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -134,6 +135,30 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
   EXPECT_LE(s.max_violation, 1e-6);
   EXPECT_LE(s.max_defect, 1e-6);
   ExpectLiftedEqualsReduced(p, s, 1e-6);  // P, S come from the recursions after each step
+}
+
+// `auto` on the same case: Ceres' LM stalls feasible (the inner solves hit their cap at
+// rho = 1e9 from outer iteration 15), the loop stops three iterations later, and the
+// projected solver converges from that iterate to the optimum the projected run finds alone
+// (l_W 392.66; README, Speed), well below the stalled iterate's 434.9.
+TEST(DirtrelEndToEnd, AutoInnerSolverSwitchesWhereCeresStalls) {
+  PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
+  p.problem.knots = 51;
+  p.problem.solver.dirtrel_inner_solver = InnerSolver::kAuto;
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_EQ(s.inner_solver, "auto");
+  ASSERT_EQ(s.inner_solver_stages, (std::vector<std::string>{"ceres", "projected"}));
+  EXPECT_LE(s.max_violation, 1e-6);
+  EXPECT_LE(s.max_defect, 1e-6);
+  // The same local optimum as the projected run: 1e-3 relative is far below the 10% gap to
+  // the stalled Ceres iterate, and above the spread between converged runs (1e-5).
+  EXPECT_NEAR(s.cost_robust_algorithm1, 392.66, 0.4);
+  // The outer iterations and the history count on over both runs.
+  ASSERT_EQ(int(s.history.size()), s.warm_start_outer_iterations + s.outer_iterations);
+  EXPECT_EQ(s.history.back().iteration, s.outer_iterations);
+  EXPECT_EQ(s.history.back().phase.rfind("projected:", 0), 0u) << s.history.back().phase;
+  ExpectLiftedEqualsReduced(p, s, 1e-6);
 }
 
 TEST(DirtrelEndToEnd, CartPoleConvergesClearOfTheForceLimit) {

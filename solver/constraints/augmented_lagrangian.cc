@@ -96,6 +96,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   }
 
   double last_violation = std::numeric_limits<double>::infinity();
+  int stalled_iterations = 0;
   ProjectedLmOptions projected_options;
   projected_options.function_tolerance = options.function_tolerance;
   projected_options.parameter_tolerance = options.parameter_tolerance;
@@ -221,6 +222,14 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
       result.status = "converged";
       best = current;
       break;
+    }
+    if (options.stall_outer_iterations > 0 && phase != Phase::kFeasibility) {
+      const bool stalled = barrier_done && (vmax <= options.tolerance || rho >= options.max_rho);
+      stalled_iterations = stalled ? stalled_iterations + 1 : 0;
+      if (stalled_iterations >= options.stall_outer_iterations) {
+        result.status = "stalled";
+        break;
+      }
     }
     if (phase == Phase::kBarrier) {
       state.mu = std::max(options.barrier_mu_min, state.mu * options.barrier_mu_factor);

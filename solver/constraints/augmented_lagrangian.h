@@ -14,7 +14,9 @@
 //      outer iteration down to barrier_mu_min; every later iterate stays strictly feasible.
 // Inner solves are inexact (inexact_inner_iterations) until the violation is near the
 // tolerance. Converged: max violation <= tolerance, the inner solve converged, and (barrier) mu
-// at its floor. A non-converged run (iteration budget, interrupt) restores the best iterate seen:
+// at its floor. Stalled (only with stall_outer_iterations > 0): that many outer iterations in a
+// row ended unconverged either feasible (the inner solve crawls along the constraints) or at
+// max_rho (the penalty can grow no more); the loop then stops with status "stalled". A non-converged run (iteration budget, interrupt) restores the best iterate seen:
 // the lowest violation, ties broken by the objective.
 #ifndef DIRTREL_SOLVER_CONSTRAINTS_AUGMENTED_LAGRANGIAN_H_
 #define DIRTREL_SOLVER_CONSTRAINTS_AUGMENTED_LAGRANGIAN_H_
@@ -58,6 +60,9 @@ struct AugmentedLagrangianOptions {
   double barrier_mu = 1e-2;
   double barrier_mu_factor = 0.1;
   double barrier_mu_min = 1e-7;
+  // > 0: stop with status "stalled" (above) after this many stalled outer iterations in a row,
+  // so that the caller can switch inner solvers (InnerSolver::kAuto). 0: never.
+  int stall_outer_iterations = 0;
   bool ceres_progress = false;  // Ceres' own per-iteration lines on stdout
   // Non-empty: every inner solve is SolveProjectedLm (projected_levenberg_marquardt.h) with
   // this projection, instead of ceres::Solve. It must restore the problem's projected
@@ -73,7 +78,7 @@ struct AugmentedLagrangianOptions {
 
 struct AugmentedLagrangianResult {
   bool converged = false;
-  std::string status;  // converged | max_iterations | interrupted | failed: <reason>
+  std::string status;  // converged | max_iterations | stalled | interrupted | failed: <reason>
   int outer_iterations = 0;
   int inner_iterations = 0;
   double seconds = 0.0;

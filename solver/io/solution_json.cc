@@ -83,6 +83,7 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("QNl").Matrix(s.QNl);
   w.Key("robust_rule").String(s.robust_rule);
   w.Key("inner_solver").String(s.inner_solver);
+  w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
 
   w.Key("history").BeginArray();
   for (const OuterIterationRecord& r : s.history) {
@@ -332,6 +333,9 @@ Solution ReadSolutionJson(const std::string& path) {
   s.robust_rule = in.String(at("robust_rule"));
   // Optional: files written before it existed are still valid initial guesses.
   if (document["inner_solver"].IsDefined()) s.inner_solver = in.String(at("inner_solver"));
+  if (document["inner_solver_stages"].IsDefined()) {
+    s.inner_solver_stages = in.Strings(at("inner_solver_stages"));
+  }
 
   const Field history = at("history");
   in.ExpectArray(history, kAny, "objects");

@@ -44,7 +44,8 @@ DEFINE_string(initial_guess, "", "Warm start from this solution.json (resampled 
 DEFINE_string(inner_solver, "",
               "DIRTREL's inner solver: ceres (Ceres' LM, the Riccati and funnel defects "
               "penalised) or projected (P and S restored by the exact recursions after every "
-              "LM step, those defects held exactly). Default: the problem file's "
+              "LM step, those defects held exactly) or auto (ceres, switching to the other one "
+              "whenever the outer loop stalls; at most 3 runs). Default: the problem file's "
               "solver.dirtrel_inner_solver, else ceres.");
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
@@ -107,14 +108,14 @@ void ApplyFlags(dirtrel::Problem* p) {
   }
   if (!FLAGS_inner_solver.empty() &&
       !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
-    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected or ceres");
+    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres or auto");
   }
   if (FLAGS_tolerance < 0) throw InputError("--tolerance must be positive");
   if (FLAGS_tolerance > 0) p->solver.tolerance = FLAGS_tolerance;
 }
 
 void PrintIteration(const dirtrel::OuterIterationRecord& r) {
-  std::printf("%5d  %-11s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
+  std::printf("%5d  %-20s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
               r.phase.c_str(), r.cost, r.max_violation, r.rho, r.inner_iterations, r.step_norm,
               r.seconds, r.worst.c_str());
   std::fflush(stdout);
@@ -211,7 +212,7 @@ int Run() {
               robot->NumDisturbances(), dirtrel::ToString(problem.method),
               dirtrel::ToString(problem.integrator), problem.knots, problem.time.min_duration,
               problem.time.max_duration);
-  std::printf("%5s  %-11s  %13s  %9s  %8s  %6s  %9s  %9s  %s\n", "outer", "phase", "cost",
+  std::printf("%5s  %-20s  %13s  %9s  %8s  %6s  %9s  %9s  %s\n", "outer", "phase", "cost",
               "max viol", "rho/mu", "inner", "step", "time", "worst constraint");
   dirtrel::InstallInterruptHandler();
   const dirtrel::Solution s = dirtrel::Solve(problem, robot, options, PrintIteration);

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """DIRTRAN against DIRTREL on the paper's pendulum and cart-pole for several N: wall time,
 outer and inner iterations, time per inner iteration, and the DIRTREL/DIRTRAN ratio, as the
-README's table. DIRTREL runs twice, with each inner solver (--inner_solver=ceres, the default,
-and --inner_solver=projected). Then the same N again by mesh refinement: DIRTREL at each N
+README's table. DIRTREL runs three times, with each inner solver (--inner_solver=auto, the
+default; ceres; projected). An auto run that switched solvers lists its runs, e.g.
+[ceres, projected]. Then the same N again by mesh refinement: DIRTREL at each N
 warm-started (--initial_guess) from DIRTREL's solution at the previous N. Also runs
 dirtrel_benchmark for the stride table and the per-iteration split.
 
@@ -33,7 +34,7 @@ def main():
                     help="skip the mesh-refinement table")
     ap.add_argument("--skip_micro", action="store_true", help="skip the dirtrel_benchmark runs")
     ap.add_argument("--skip_linear12", action="store_true",
-                    help="skip the nx = 12 solves with both inner solvers")
+                    help="skip the nx = 12 solves with each inner solver")
     args = ap.parse_args()
     if not args.skip_table:
         solve_table(args)
@@ -52,8 +53,8 @@ def linear12_solves(build):
     print("|---|---|---|---|---|---|---|")
     problem = os.path.join(ROOT, "data", "problems", "linear12.yaml")
     with tempfile.TemporaryDirectory() as tmp:
-        for inner in ("ceres", "projected"):
-            flags = PROJECTED if inner == "projected" else ["--inner_solver=ceres"]
+        for inner in ("auto", "ceres", "projected"):
+            flags = PROJECTED if inner == "projected" else ["--inner_solver=" + inner]
             s = solve(build, problem, os.path.join(tmp, inner),
                       ["--method=dirtrel", "--knots=61"] + flags)
             t = s["dirtrel_seconds"]
@@ -112,11 +113,16 @@ def micro_benchmarks(build):
 
 
 def solve_table(args):
+    """DIRTRAN, then DIRTREL with each inner solver: auto (the default), ceres and projected."""
     knots = [int(k) for k in args.knots.split(",")]
-    print("| problem | N | DIRTRAN s | outer | inner | ms/iter | DIRTREL s | outer | inner | "
-          "ms/iter | DIRTREL/DIRTRAN | projected s | outer | inner | ms/iter | "
-          "projected/DIRTRAN | l_W DIRTRAN | l_W DIRTREL | l_W projected |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    variants = [("auto", ["--inner_solver=auto"]), ("ceres", ["--inner_solver=ceres"]),
+                ("projected", PROJECTED)]
+    head = "| problem | N | DIRTRAN s | outer | inner | ms/iter |"
+    for v, _ in variants:
+        head += f" {v} s | outer | inner | ms/iter | {v}/DIRTRAN |"
+    head += " l_W DIRTRAN |" + "".join(f" l_W {v} |" for v, _ in variants)
+    print(head)
+    print("|---" * (head.count("|") - 1) + "|")
     mark = lambda s: "" if s["converged"] else " (not converged)"
     per_iter = lambda t, s: f"{1e3 * t / max(1, s['inner_iterations']):.2f}"
     with tempfile.TemporaryDirectory() as tmp:
@@ -125,21 +131,20 @@ def solve_table(args):
             for n in knots:
                 n_flag = "--knots=" + str(n)
                 a = solve(args.build, problem, os.path.join(tmp, "a"), ["--method=dirtran", n_flag])
-                b = solve(args.build, problem, os.path.join(tmp, "b"),
-                          ["--method=dirtrel", n_flag, "--inner_solver=ceres"])
-                c = solve(args.build, problem, os.path.join(tmp, "c"),
-                          ["--method=dirtrel", n_flag] + PROJECTED)
-                ta, tb, tc = a["solve_seconds"], b["dirtrel_seconds"], c["dirtrel_seconds"]
-                print(f"| {name} | {n} | {ta:.3f}{mark(a)} | {a['outer_iterations']} | "
-                      f"{a['inner_iterations']} | {per_iter(ta, a)} | "
-                      f"{tb:.3f}{mark(b)} | {b['outer_iterations']} | {b['inner_iterations']} | "
-                      f"{per_iter(tb, b)} | {tb / ta:.1f} | "
-                      f"{tc:.3f}{mark(c)} | {c['outer_iterations']} | {c['inner_iterations']} | "
-                      f"{per_iter(tc, c)} | {tc / ta:.1f} | "
-                      f"{a['cost']['robust_algorithm1']:.4g} | "
-                      f"{b['cost']['robust_algorithm1']:.4g} | "
-                      f"{c['cost']['robust_algorithm1']:.4g} |", flush=True)
-
+                ta = a["solve_seconds"]
+                row = (f"| {name} | {n} | {ta:.3f}{mark(a)} | {a['outer_iterations']} | "
+                       f"{a['inner_iterations']} | {per_iter(ta, a)} |")
+                costs = [a["cost"]["robust_algorithm1"]]
+                for v, flags in variants:
+                    b = solve(args.build, problem, os.path.join(tmp, v),
+                              ["--method=dirtrel", n_flag] + flags)
+                    tb = b["dirtrel_seconds"]
+                    runs = "" if len(b["inner_solver_stages"]) == 1 else \
+                        " [" + ", ".join(b["inner_solver_stages"]) + "]"
+                    row += (f" {tb:.3f}{mark(b)}{runs} | {b['outer_iterations']} | "
+                            f"{b['inner_iterations']} | {per_iter(tb, b)} | {tb / ta:.1f} |")
+                    costs.append(b["cost"]["robust_algorithm1"])
+                print(row + "".join(f" {c:.4g} |" for c in costs), flush=True)
 
 if __name__ == "__main__":
     main()

@@ -23,10 +23,10 @@ enum class Method { kDirtran, kDirtrel };
 enum class RobustRule { kPaper, kSupport };
 // How inequality constraints enter the least-squares problem (DESIGN section 4).
 enum class InequalityMethod { kPenalty, kBarrier };
-// DIRTREL's inner solver: `ceres` (default) is ceres::Solve's LM with the Riccati and funnel
-// defects penalised like every other equality; `projected` is SolveProjectedLm, with P and S
+// DIRTREL's inner solver: `ceres` is ceres::Solve's LM with the Riccati and funnel defects
+// penalised like every other equality; `projected` is SolveProjectedLm, with P and S
 // restored by the exact recursions after every step and those defects held exactly; `auto`
-// starts with `ceres` and switches to the other solver when the outer loop stalls
+// (default) starts with `ceres` and switches to the other solver when the outer loop stalls
 // (AugmentedLagrangianOptions::stall_outer_iterations), at most kAutoInnerSolverStages runs.
 enum class InnerSolver { kProjected, kCeres, kAuto };
 constexpr int kAutoInnerSolverStages = 3;     // ceres, projected, ceres
@@ -131,7 +131,7 @@ struct SolverSettings {
   // Jacobians of the matrix algebra on top of the Jet-derived linearisation (fast), or
   // DynamicAutoDiffCostFunction through the whole block (the reference).
   bool analytic_lifted_jacobians = true;
-  InnerSolver dirtrel_inner_solver = InnerSolver::kCeres;
+  InnerSolver dirtrel_inner_solver = InnerSolver::kAuto;
 };
 
 struct Problem {

@@ -142,7 +142,7 @@ TEST(ProblemFileTest, PendulumHasTheValuesOfThePaperCode) {
   EXPECT_EQ(p.solver.max_outer_iterations, 40);
   EXPECT_EQ(p.solver.max_rho, 1e9);
   EXPECT_EQ(p.solver.inequality_method, InequalityMethod::kPenalty);
-  EXPECT_EQ(p.solver.dirtrel_inner_solver, InnerSolver::kCeres);
+  EXPECT_EQ(p.solver.dirtrel_inner_solver, InnerSolver::kAuto);
   // Lines are recorded where the key is written.
   EXPECT_EQ(file.lines.at("lqr.R"), LineOf(path, "  R: [[0.1]]"));
   EXPECT_EQ(file.lines.at("parameters.lc"), LineOf(path, "  lc: 0.5"));
@@ -348,7 +348,7 @@ TEST(ProblemFileTest, WrongTypesNameTheField) {
                      "inline.yaml");
   });
   EXPECT_NE(message.find("inline.yaml:3: field 'solver.dirtrel_inner_solver': unknown value "
-                         "'sqp'; use one of projected, ceres"),
+                         "'sqp'; use one of projected, ceres, auto"),
             std::string::npos)
       << message;
   EXPECT_EQ(ParseProblemYaml(Minimal("knots: 51", "knots: 51\nsolver: {dirtrel_inner_solver: "
@@ -356,6 +356,11 @@ TEST(ProblemFileTest, WrongTypesNameTheField) {
                              "inline.yaml")
                 .problem.solver.dirtrel_inner_solver,
             InnerSolver::kProjected);
+  EXPECT_EQ(ParseProblemYaml(Minimal("knots: 51", "knots: 51\nsolver: {dirtrel_inner_solver: "
+                                                  "ceres}"),
+                             "inline.yaml")
+                .problem.solver.dirtrel_inner_solver,
+            InnerSolver::kCeres);
   // An empty value is reported on its key's line (yaml-cpp puts it on the next token's).
   message = InputErrorOf([&] { ParseProblemYaml(Minimal("x0: [0, 0]", "x0:"), "inline.yaml"); });
   EXPECT_NE(message.find("inline.yaml:4: field 'x0': expected a list of numbers like [0, 1.5], "

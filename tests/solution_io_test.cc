@@ -120,7 +120,8 @@ Solution MakeSolution() {
   s.Rl = s.R;
   // QNl left empty: written as [].
   s.robust_rule = "support";
-  s.inner_solver = "projected";
+  s.inner_solver = "auto";
+  s.inner_solver_stages = {"ceres", "projected"};
   for (int i = 0; i < 2; ++i) {
     OuterIterationRecord r;
     r.iteration = i;
@@ -227,6 +228,7 @@ TEST_F(SolutionIoTest, RoundTripKeepsEveryFieldExactly) {
   ExpectSameMatrix(r.QNl, s.QNl, "QNl");
   EXPECT_EQ(r.robust_rule, s.robust_rule);
   EXPECT_EQ(r.inner_solver, s.inner_solver);
+  EXPECT_EQ(r.inner_solver_stages, s.inner_solver_stages);
   ASSERT_EQ(r.history.size(), s.history.size());
   for (size_t i = 0; i < s.history.size(); ++i) {
     SCOPED_TRACE("history[" + std::to_string(i) + "]");
@@ -305,6 +307,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "QNl",
                                           "robust_rule",
                                           "inner_solver",
+                                          "inner_solver_stages",
                                           "history"};
   EXPECT_EQ(keys, expected);
 

@@ -46,7 +46,7 @@ DEFINE_string(inner_solver, "",
               "penalised) or projected (P and S restored by the exact recursions after every "
               "LM step, those defects held exactly) or auto (ceres, switching to the other one "
               "whenever the outer loop stalls; at most 3 runs). Default: the problem file's "
-              "solver.dirtrel_inner_solver, else ceres.");
+              "solver.dirtrel_inner_solver, else auto.");
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
               "Jet-derived linearisation) or autodiff (DynamicAutoDiffCostFunction throughout).");
@@ -176,7 +176,10 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
     std::printf(
         "  Feasible but not optimal: DIRTREL can stall like this, more often at large N. Try\n"
         "  solving at a smaller --knots first and passing that solution.json as\n"
-        "  --initial_guess (mesh refinement), or --inner_solver=projected; README, Results.\n");
+        "  --initial_guess (mesh refinement)%s; README, Results.\n",
+        problem.solver.dirtrel_inner_solver == dirtrel::InnerSolver::kAuto
+            ? ""
+            : ", or --inner_solver=auto (switches inner solvers on a stall)");
   } else {
     std::printf("  Feasible but not optimal: raise --max_iterations, or start from a better\n"
                 "  --initial_guess.\n");

@@ -137,6 +137,23 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
   ExpectLiftedEqualsReduced(p, s, 1e-6);  // P, S come from the recursions after each step
 }
 
+// The paper's cart-pole (N = 101) with the projected inner solver. With a fixed two steps of
+// iterative refinement its KKT steps at rho >= 1e6 predicted an increase of the merit
+// function; every step was rejected and the solve froze at an initial-state violation of
+// 4.9e-6 for 28 outer iterations. Refining further while the model predicts no decrease
+// (kMaxExtraRefinementSteps) lets it converge (to another local optimum than Ceres' LM,
+// README, Results). max_violation covers the robust input bounds.
+TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesThePapersCartPole) {
+  PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
+  p.problem.solver.dirtrel_inner_solver = InnerSolver::kProjected;
+  p.problem.solver.threads = 1;  // its path is sensitive to the last bits (README, Results)
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_LE(s.max_violation, 1e-6);
+  EXPECT_LE(s.max_defect, 1e-6);
+  ExpectLiftedEqualsReduced(p, s, 1e-6);
+}
+
 // `auto` on the same case: Ceres' LM stalls feasible (the inner solves hit their cap at
 // rho = 1e9 from outer iteration 15), the loop stops three iterations later, and the
 // projected solver converges from that iterate to the optimum the projected run finds alone

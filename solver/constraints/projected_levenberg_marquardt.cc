@@ -27,6 +27,11 @@ constexpr double kMinMu = 1e-16, kMaxMu = 1e32;
 // The KKT solve's quasi-definite regularisation and its refinement steps.
 constexpr double kQuasiDefiniteDelta = 1e-10;
 constexpr int kRefinementSteps = 2;
+// More refinement steps, only while the model predicts no decrease for the step (impossible in
+// exact arithmetic: the step minimises the model). At rho >= 1e6 two steps can leave dy
+// dominated by rounding; on the cart-pole at N = 101 every step then predicted an increase and
+// the solve froze at a violation of 4.9e-6 (README, Speed).
+constexpr int kMaxExtraRefinementSteps = 20;
 
 // F, r = [r_free; c] and J = [J; C] at the current parameter values (columns: the variable
 // blocks; rows: the free residual blocks, then the projected ones).
@@ -253,9 +258,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       kkt.valuePtr()[kkt.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
     }
     ldlt.factorize(kkt);
-    Eigen::VectorXd dz;
+    Eigen::VectorXd dz, sol;
     if (ldlt.info() == Eigen::Success) {
-      Eigen::VectorXd sol = ldlt.solve(rhs);
+      sol = ldlt.solve(rhs);
       for (int k = 0; k < kRefinementSteps; ++k) sol += ldlt.solve(rhs - exact_product(sol));
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the
@@ -276,8 +281,16 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       summary.message = "parameter tolerance";
       break;
     }
-    const Eigen::VectorXd Jdz = current.Jacobian().topRows(free_rows) * dz;
-    const double predicted = -(g.dot(dz) + 0.5 * Jdz.squaredNorm());
+    auto model_decrease = [&] {
+      const Eigen::VectorXd Jdz = current.Jacobian().topRows(free_rows) * dz;
+      return -(g.dot(dz) + 0.5 * Jdz.squaredNorm());
+    };
+    double predicted = model_decrease();
+    for (int k = 0; k < kMaxExtraRefinementSteps && !(predicted > 0.0); ++k) {
+      sol += ldlt.solve(rhs - exact_product(sol));
+      dz = consistent_step(sol.head(n));
+      predicted = model_decrease();
+    }
 
     add_step(dz);
     const bool evaluated = predicted > 0.0 && project() && Evaluate(problem, eval, &trial);

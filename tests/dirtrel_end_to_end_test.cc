@@ -126,15 +126,23 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverOnThePendulum) {
 
 // Where Ceres' LM stalls (the cart-pole at N = 51: 40 outer iterations, not converged; README,
 // Speed), the projected inner solver converges with every defect met.
-TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
+// DIRTREL on the cart-pole with the projected inner solver at `knots` (0: the file's N): it
+// converges with every defect met, and the lifted P, S equal the recursions (they come from
+// the recursions after each step). max_violation covers the robust input bounds.
+void ExpectProjectedConvergesOnTheCartPole(int knots, int threads) {
   PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
-  p.problem.knots = 51;
+  if (knots > 0) p.problem.knots = knots;
   p.problem.solver.dirtrel_inner_solver = InnerSolver::kProjected;
+  p.problem.solver.threads = threads;
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
   ASSERT_TRUE(s.converged) << s.status;
   EXPECT_LE(s.max_violation, 1e-6);
   EXPECT_LE(s.max_defect, 1e-6);
-  ExpectLiftedEqualsReduced(p, s, 1e-6);  // P, S come from the recursions after each step
+  ExpectLiftedEqualsReduced(p, s, 1e-6);
+}
+
+TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
+  ExpectProjectedConvergesOnTheCartPole(51, 2);
 }
 
 // The paper's cart-pole (N = 101) with the projected inner solver. With a fixed two steps of
@@ -142,16 +150,9 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
 // function; every step was rejected and the solve froze at an initial-state violation of
 // 4.9e-6 for 28 outer iterations. Refining further while the model predicts no decrease
 // (kMaxExtraRefinementSteps) lets it converge (to another local optimum than Ceres' LM,
-// README, Results). max_violation covers the robust input bounds.
+// README, Results). One thread: its path is sensitive to the last bits (README, Results).
 TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesThePapersCartPole) {
-  PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
-  p.problem.solver.dirtrel_inner_solver = InnerSolver::kProjected;
-  p.problem.solver.threads = 1;  // its path is sensitive to the last bits (README, Results)
-  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
-  ASSERT_TRUE(s.converged) << s.status;
-  EXPECT_LE(s.max_violation, 1e-6);
-  EXPECT_LE(s.max_defect, 1e-6);
-  ExpectLiftedEqualsReduced(p, s, 1e-6);
+  ExpectProjectedConvergesOnTheCartPole(0, 1);
 }
 
 // `auto` on the same case: Ceres' LM stalls feasible (the inner solves hit their cap at

@@ -1,7 +1,7 @@
 #include "solver/solve.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -92,50 +92,47 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
     return RunDirtrelWith(problem.solver.dirtrel_inner_solver, problem, robot, vars, al,
                           on_iteration);
   }
-  DirtrelRun total, best;
+  DirtrelRun best;
   TrajectoryVariables best_vars = *vars;
+  // Over all runs: the records count on from the earlier runs' iterations and time.
+  std::vector<OuterIterationRecord> history;
+  std::vector<std::string> stages;
+  int outer = 0, inner_iterations = 0;
+  double seconds = 0.0;
   InnerSolver inner = InnerSolver::kCeres;
-  double seconds = 0.0;  // of the earlier runs: the records count on from them
   for (int stage = 1; stage <= kAutoInnerSolverStages; ++stage) {
     al.stall_outer_iterations = stage < kAutoInnerSolverStages ? kAutoStallOuterIterations : 0;
     const std::string tag = std::string(ToString(inner)) + ":";
-    const int outer_before = total.result.outer_iterations;
-    auto continued = [&](OuterIterationRecord rec) {
+    auto continued = [&, outer_before = outer, seconds_before = seconds](OuterIterationRecord rec) {
       rec.phase = tag + rec.phase;
       rec.iteration += outer_before;
-      rec.seconds += seconds;
+      rec.seconds += seconds_before;
       return rec;
     };
     auto tagged = [&](const OuterIterationRecord& rec) {
       if (on_iteration) on_iteration(continued(rec));
     };
     DirtrelRun run = RunDirtrelWith(inner, problem, robot, vars, al, tagged);
-    for (const OuterIterationRecord& rec : run.result.history) {
-      total.result.history.push_back(continued(rec));
-    }
+    for (const OuterIterationRecord& rec : run.result.history) history.push_back(continued(rec));
+    outer += run.result.outer_iterations;
+    inner_iterations += run.result.inner_iterations;
     seconds += run.result.seconds;
-    total.result.outer_iterations += run.result.outer_iterations;
-    total.result.inner_iterations += run.result.inner_iterations;
-    total.stages.push_back(ToString(inner));
+    stages.push_back(ToString(inner));
+    const bool stalled = run.result.status == "stalled";
     if (stage == 1 || EndsBetter(run, best, al.tolerance)) {
-      best = run;
+      best = std::move(run);
       best_vars = *vars;
     }
-    if (run.result.status != "stalled") break;
+    if (!stalled) break;
     inner = inner == InnerSolver::kCeres ? InnerSolver::kProjected : InnerSolver::kCeres;
   }
   *vars = best_vars;
-  const std::vector<OuterIterationRecord> history = std::move(total.result.history);
-  const int outer = total.result.outer_iterations, inner_iterations = total.result.inner_iterations;
-  total.result = best.result;
-  total.result.history = history;
-  total.result.outer_iterations = outer;
-  total.result.inner_iterations = inner_iterations;
-  total.result.seconds = seconds;
-  total.funnel = best.funnel;
-  total.nominal = best.nominal;
-  total.robust = best.robust;
-  return total;
+  best.result.history = std::move(history);
+  best.result.outer_iterations = outer;
+  best.result.inner_iterations = inner_iterations;
+  best.result.seconds = seconds;
+  best.stages = std::move(stages);
+  return best;
 }
 
 }  // namespace

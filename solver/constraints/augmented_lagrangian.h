@@ -16,8 +16,9 @@
 // tolerance. Converged: max violation <= tolerance, the inner solve converged, and (barrier) mu
 // at its floor. Stalled (only with stall_outer_iterations > 0): that many outer iterations in a
 // row ended unconverged either feasible (the inner solve crawls along the constraints) or at
-// max_rho (the penalty can grow no more); the loop then stops with status "stalled". A non-converged run (iteration budget, interrupt) restores the best iterate seen:
-// the lowest violation, ties broken by the objective.
+// max_rho (the penalty can grow no more); the loop then stops with status "stalled". A
+// non-converged run (iteration budget, stall, interrupt) restores the best iterate seen: the
+// lowest violation, ties broken by the objective.
 #ifndef DIRTREL_SOLVER_CONSTRAINTS_AUGMENTED_LAGRANGIAN_H_
 #define DIRTREL_SOLVER_CONSTRAINTS_AUGMENTED_LAGRANGIAN_H_
 

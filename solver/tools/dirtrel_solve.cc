@@ -163,7 +163,8 @@ int ListRobots() {
   return kExitConverged;
 }
 
-// What to try after a solve that ran out of outer iterations (README, Results, "Speed").
+// What to try after a solve that ran out of outer iterations or stalled (README, Results,
+// "Speed").
 void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solution& s,
                            const std::string& json) {
   std::printf("not converged: %s holds the best iterate (\"converged\": false).\n",
@@ -248,7 +249,10 @@ int Run() {
   std::printf("wrote %s, %s/trajectory.csv%s\n", json.c_str(), out_dir.c_str(),
               plotted ? (", " + out_dir + "/trajectory.png").c_str() : "");
   if (FLAGS_plot && !plotted) std::fprintf(stderr, "warning: no plot: %s\n", plot_message.c_str());
-  if (!s.converged && s.status == "max_iterations") PrintNotConvergedHint(problem, s, json);
+  // "stalled": an auto run whose best iterate came from a run that stalled.
+  if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
+    PrintNotConvergedHint(problem, s, json);
+  }
   return s.converged ? kExitConverged : kExitNotConverged;
 }
 

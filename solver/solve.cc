@@ -70,14 +70,12 @@ DirtrelRun RunDirtrelWith(InnerSolver inner, const Problem& problem,
   return run;
 }
 
-// Whether run a ends better than run b: converged first, then lower violation (below the
-// tolerance counts as 0), then lower objective (the rule of the outer loop's best iterate).
-bool EndsBetter(const DirtrelRun& a, const DirtrelRun& b, double tolerance) {
+// Whether run a ends at least as well as run b: converged first, then the outer loop's order
+// of iterates (AtLeastAsGood); a tie goes to a, the later run.
+bool EndsAtLeastAsWell(const DirtrelRun& a, const DirtrelRun& b, double tolerance) {
   if (a.result.converged != b.result.converged) return a.result.converged;
-  const double va = std::max(a.result.violation.max(), tolerance);
-  const double vb = std::max(b.result.violation.max(), tolerance);
-  if (va != vb) return va < vb;
-  return a.nominal + a.robust < b.nominal + b.robust;
+  return AtLeastAsGood(a.result.violation.max(), a.nominal + a.robust, b.result.violation.max(),
+                       b.nominal + b.robust, tolerance);
 }
 
 // DIRTREL with the problem's inner solver. kAuto: `ceres` first; when a run stalls
@@ -119,7 +117,7 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
     seconds += run.result.seconds;
     stages.push_back(ToString(inner));
     const bool stalled = run.result.status == "stalled";
-    if (stage == 1 || EndsBetter(run, best, al.tolerance)) {
+    if (stage == 1 || EndsAtLeastAsWell(run, best, al.tolerance)) {
       best = std::move(run);
       best_vars = *vars;
     }

@@ -31,6 +31,12 @@ double MaxAbsDifference(const std::vector<double>& a, const std::vector<double>&
 
 }  // namespace
 
+bool AtLeastAsGood(double violation_a, double objective_a, double violation_b,
+                   double objective_b, double tolerance) {
+  const double a = std::max(violation_a, tolerance), b = std::max(violation_b, tolerance);
+  return a < b || (a == b && objective_a <= objective_b);
+}
+
 ceres::Solver::Options InnerSolverOptions(const AugmentedLagrangianOptions& options) {
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
@@ -168,9 +174,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
         !v.evaluation_failed &&
         ((optimality_iterate && !best_is_optimality) ||
          (optimality_iterate == best_is_optimality &&
-          (std::max(vmax, options.tolerance) < std::max(best_violation, options.tolerance) ||
-           (std::max(vmax, options.tolerance) == std::max(best_violation, options.tolerance) &&
-            objective <= best_objective))));
+          AtLeastAsGood(vmax, objective, best_violation, best_objective, options.tolerance)));
     if (better) {
       best = current;
       best_violation = vmax;

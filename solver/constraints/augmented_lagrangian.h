@@ -88,6 +88,12 @@ struct AugmentedLagrangianResult {
   std::vector<OuterIterationRecord> history;
 };
 
+// The outer loop's order of iterates: the lower violation, where every violation at or below
+// `tolerance` counts as equal, then the lower objective. True if (violation_a, objective_a) is
+// at least as good as (violation_b, objective_b); false if objective_a is NaN.
+bool AtLeastAsGood(double violation_a, double objective_a, double violation_b,
+                   double objective_b, double tolerance);
+
 // The ceres::Solver options of an inner solve (LM, SPARSE_NORMAL_CHOLESKY on SuiteSparse).
 ceres::Solver::Options InnerSolverOptions(const AugmentedLagrangianOptions& options);
 

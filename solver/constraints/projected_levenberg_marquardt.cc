@@ -259,9 +259,10 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     }
     ldlt.factorize(kkt);
     Eigen::VectorXd dz, sol;
+    auto refine = [&] { sol += ldlt.solve(rhs - exact_product(sol)); };
     if (ldlt.info() == Eigen::Success) {
       sol = ldlt.solve(rhs);
-      for (int k = 0; k < kRefinementSteps; ++k) sol += ldlt.solve(rhs - exact_product(sol));
+      for (int k = 0; k < kRefinementSteps; ++k) refine();
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the
       // projection). So dp is recomputed from dy alone: C_p dp = -C_y dy.
@@ -287,7 +288,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     };
     double predicted = model_decrease();
     for (int k = 0; k < kMaxExtraRefinementSteps && !(predicted > 0.0); ++k) {
-      sol += ldlt.solve(rhs - exact_product(sol));
+      refine();
       dz = consistent_step(sol.head(n));
       predicted = model_decrease();
     }

@@ -29,6 +29,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(Threads REQUIRED)
+# CHOLMOD (SuiteSparse, which Ceres is built with): the projected LM's supernodal Cholesky.
+find_path(DIRTREL_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(DIRTREL_CHOLMOD_LIBRARY cholmod)
+if(NOT DIRTREL_CHOLMOD_INCLUDE_DIR OR NOT DIRTREL_CHOLMOD_LIBRARY)
+  message(FATAL_ERROR "CHOLMOD (cholmod.h, libcholmod) not found: install libsuitesparse-dev "
+                      "(scripts/setup.sh does), or set DIRTREL_CHOLMOD_INCLUDE_DIR and "
+                      "DIRTREL_CHOLMOD_LIBRARY")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DirtrelWarnings)

@@ -14,6 +14,8 @@ add_library(dirtrel_solver STATIC ${DIRTREL_SOLVER_SOURCES})
 target_include_directories(dirtrel_solver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(dirtrel_solver PUBLIC dirtrel_plugins dirtrel_plugin_sdk Ceres::ceres
                                             Eigen3::Eigen yaml-cpp Threads::Threads)
+target_include_directories(dirtrel_solver PRIVATE ${DIRTREL_CHOLMOD_INCLUDE_DIR})
+target_link_libraries(dirtrel_solver PRIVATE ${DIRTREL_CHOLMOD_LIBRARY})
 dirtrel_set_warnings(dirtrel_solver)
 
 add_subdirectory(tools)

@@ -1,5 +1,5 @@
-// KktAssembly against the KKT matrix formed the straightforward way, with Eigen's sparse
-// products: [J'J + C'C, C'; C, -delta I] (lower triangle), g = J'r and diag(J'J).
+// KktAssembly against the eliminated quasi-definite KKT matrix formed the straightforward way,
+// with dense products: J'J + (1 + 1/delta) C'C (lower triangle), g = J'r and diag(J'J).
 #include "solver/constraints/kkt_assembly.h"
 
 #include <random>
@@ -44,20 +44,19 @@ TEST(KktAssemblyTest, MatchesTheSparseProductsOnABlockStructuredJacobian) {
   assembly.Fill(crs, r.data(), &g, &jtj_diagonal);
 
   const Eigen::MatrixXd J = dense.topRows(free_rows), C = dense.bottomRows(m);
-  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(n + m, n + m);
-  expected.topLeftCorner(n, n) = J.transpose() * J + C.transpose() * C;
-  expected.bottomLeftCorner(m, n) = C;
-  expected.bottomRightCorner(m, m) = -delta * Eigen::MatrixXd::Identity(m, m);
+  const Eigen::MatrixXd expected =
+      J.transpose() * J + (1.0 + 1.0 / delta) * C.transpose() * C;
   const Eigen::MatrixXd lower = expected.triangularView<Eigen::Lower>();
   const Eigen::MatrixXd got = Eigen::MatrixXd(assembly.matrix());
-  // Sums of a few products of numbers below 2 in magnitude: rounding is below 1e-13.
-  EXPECT_LT((got - lower).cwiseAbs().maxCoeff(), 1e-13) << "got\n" << got << "\nexpected\n"
+  // Sums of a few products of numbers below 2 in magnitude, the C'C ones times 1001: rounding
+  // is below 1e-13 relative to the largest entry.
+  EXPECT_LT((got - lower).cwiseAbs().maxCoeff(), 1e-13 * lower.cwiseAbs().maxCoeff()) << "got\n" << got << "\nexpected\n"
                                                         << lower;
   EXPECT_LT((g - J.transpose() * r.head(free_rows)).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_LT((jtj_diagonal - (J.transpose() * J).diagonal()).cwiseAbs().maxCoeff(), 1e-13);
   // Each column's first stored entry is its diagonal (the solver writes the damping there).
   const auto& kkt = assembly.matrix();
-  for (int j = 0; j < n + m; ++j) {
+  for (int j = 0; j < n; ++j) {
     EXPECT_EQ(kkt.innerIndexPtr()[kkt.outerIndexPtr()[j]], j) << "column " << j;
   }
 }

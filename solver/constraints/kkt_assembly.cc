@@ -11,26 +11,27 @@ KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
                          std::vector<Block> blocks, double delta)
     : n_(num_columns),
       free_rows_(free_rows),
-      m_(constraint_rows),
-      delta_(delta),
+      constraint_weight_(1.0 + 1.0 / delta),
       local_(size_t(num_columns), -1) {
+  if (!(delta > 0.0)) throw std::logic_error("KktAssembly: delta must be > 0");
   std::vector<Eigen::Triplet<double>> t;
-  for (int j = 0; j < n_ + m_; ++j) t.emplace_back(j, j, 0.0);
+  for (int j = 0; j < n_; ++j) t.emplace_back(j, j, 0.0);
   for (Block& b : blocks) {
+    if (b.first_row + b.rows > free_rows + constraint_rows) {
+      throw std::logic_error("KktAssembly: a block's rows end past row " +
+                             std::to_string(free_rows + constraint_rows));
+    }
     Layout l;
     l.constraint = b.first_row >= free_rows_;
     for (int a : b.columns) {
       for (int c : b.columns) {
         if (a >= c) t.emplace_back(a, c, 0.0);
       }
-      if (l.constraint) {
-        for (int i = 0; i < b.rows; ++i) t.emplace_back(n_ + b.first_row - free_rows_ + i, a, 0.0);
-      }
     }
     l.block = std::move(b);
     layout_.push_back(std::move(l));
   }
-  kkt_.resize(n_ + m_, n_ + m_);
+  kkt_.resize(n_, n_);
   kkt_.setFromTriplets(t.begin(), t.end());
   kkt_.makeCompressed();
   auto index_of = [&](int row, int col) {
@@ -45,15 +46,6 @@ KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
     for (size_t a = 0; a < nc; ++a) {
       for (size_t c = 0; c < nc; ++c) {
         if (cols[a] >= cols[c]) l.gram_index[a * nc + c] = index_of(cols[a], cols[c]);
-      }
-    }
-    if (l.constraint) {
-      l.jacobian_index.resize(size_t(l.block.rows) * nc);
-      for (int i = 0; i < l.block.rows; ++i) {
-        for (size_t a = 0; a < nc; ++a) {
-          l.jacobian_index[size_t(i) * nc + a] =
-              index_of(n_ + l.block.first_row - free_rows_ + i, cols[a]);
-        }
       }
     }
   }
@@ -83,19 +75,14 @@ void KktAssembly::Fill(const ceres::CRSMatrix& jacobian, const double* residuals
       }
     }
     gram_.noalias() = dense_.transpose() * dense_;
+    const double weight = l.constraint ? constraint_weight_ : 1.0;
     for (int a = 0; a < nc; ++a) {
       for (int c = 0; c < nc; ++c) {
         const int at = l.gram_index[size_t(a) * size_t(nc) + size_t(c)];
-        if (at >= 0) values[at] += gram_(a, c);
+        if (at >= 0) values[at] += weight * gram_(a, c);
       }
     }
-    if (l.constraint) {
-      for (int i = 0; i < b.rows; ++i) {
-        for (int a = 0; a < nc; ++a) {
-          values[l.jacobian_index[size_t(i) * size_t(nc) + size_t(a)]] += dense_(i, a);
-        }
-      }
-    } else {
+    if (!l.constraint) {
       const Eigen::Map<const Eigen::VectorXd> r(residuals + b.first_row, b.rows);
       jr_.noalias() = dense_.transpose() * r;
       for (int a = 0; a < nc; ++a) {
@@ -105,7 +92,6 @@ void KktAssembly::Fill(const ceres::CRSMatrix& jacobian, const double* residuals
     }
     for (int a = 0; a < nc; ++a) local_[size_t(b.columns[size_t(a)])] = -1;
   }
-  for (int i = 0; i < m_; ++i) values[kkt_.outerIndexPtr()[n_ + i]] = -delta_;
 }
 
 }  // namespace dirtrel

@@ -1,9 +1,15 @@
-// The KKT matrix of the projected LM (projected_levenberg_marquardt.h), assembled block by
-// block on a sparsity pattern that is built once.
+// The projected LM's linear system (projected_levenberg_marquardt.h), assembled block by block
+// on a sparsity pattern that is built once.
 //
-// For a Jacobian [J; C] (J: the free rows, C: the constraint rows) the lower triangle of
-//     [ J'J + C'C   C'        ]
-//     [ C           -delta I  ]
+// For a Jacobian [J; C] (J: the free rows, C: the constraint rows) the quasi-definite KKT system
+//     [ J'J + C'C   C'        ] [ x ]   [ a ]
+//     [ C           -delta I  ] [ v ] = [ b ]
+// is solved by eliminating v = (C x - b) / delta, which leaves
+//     (J'J + (1 + 1/delta) C'C) x = a + C'b / delta.
+// This class assembles that n x n matrix's lower triangle. It is positive definite when C has
+// full row rank on columns where J'J is singular (in DIRTREL: C_p is invertible), so a
+// supernodal Cholesky factors it. (Before, Eigen's simplicial LDL' factored the whole
+// (n + m) x (n + m) system: at nx = 12 that was 3x slower per factorisation; README, Speed.)
 // Every residual block contributes a dense Gram matrix J_b' J_b on its own columns. Eigen's
 // sparse product J' * J, the triplet list and the pattern analysis were rebuilt after every
 // accepted step before; at nx = 12 that was about half of an iteration (perf).
@@ -33,23 +39,22 @@ class KktAssembly {
               double delta);
 
   // The values from `jacobian` ([J; C], every nonzero inside its block's columns); also
-  // g = J' r for the first free_rows entries of `residuals`, and diag(J'J).
+  // g = J' r for the first free_rows entries of `residuals`, and diag(J'J) (free rows only).
   void Fill(const ceres::CRSMatrix& jacobian, const double* residuals, Eigen::VectorXd* g,
             Eigen::VectorXd* jtj_diagonal);
 
-  // Column-major lower triangle, (n + m) x (n + m); its pattern never changes, and each
-  // column's first stored entry is its diagonal.
+  // J'J + (1 + 1/delta) C'C: column-major lower triangle, n x n; its pattern never changes,
+  // and each column's first stored entry is its diagonal.
   Eigen::SparseMatrix<double>& matrix() { return kkt_; }
 
  private:
   struct Layout {
     Block block;
     bool constraint = false;
-    std::vector<int> gram_index;    // rows x rows of the Gram matrix -> value index, or -1
-    std::vector<int> jacobian_index;  // (constraint blocks) rows x columns -> value index
+    std::vector<int> gram_index;  // columns x columns of the Gram matrix -> value index, or -1
   };
-  int n_, free_rows_, m_;
-  double delta_;
+  int n_, free_rows_;
+  double constraint_weight_;  // 1 + 1/delta
   std::vector<Layout> layout_;
   Eigen::SparseMatrix<double> kkt_;
   std::vector<int> local_;  // column -> position in the current block, else -1

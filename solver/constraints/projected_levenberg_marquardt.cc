@@ -7,7 +7,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseLU>
 #include <Eigen/SparseCore>
 #include <ceres/cost_function.h>
@@ -138,10 +138,11 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   summary.initial_cost = summary.final_cost = current.cost;
   std::vector<double> saved = Snapshot(*problem);
 
-  // The KKT matrix's lower triangle, with -delta I in the constraint block: a quasi-definite
-  // approximation that LDL' factors in any ordering; iterative refinement against the exact
-  // matrix (delta = 0) removes the O(delta) error. The damping mu D is written into its
-  // diagonal in place for each trial.
+  // The KKT system with -delta I in the constraint block, a quasi-definite approximation, with
+  // that block eliminated (kkt_assembly.h): CHOLMOD factors the positive definite n x n matrix
+  // J'J + mu D + (1 + 1/delta) C'C; iterative refinement against the exact KKT matrix
+  // (delta = 0) removes the O(delta) error. The damping mu D is written into its diagonal in
+  // place for each trial.
   KktAssembly assembly = [&] {
     std::unordered_map<const double*, int> offset;
     int at = 0;
@@ -170,8 +171,8 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     return KktAssembly(int(n), free_rows, int(m), std::move(blocks), kQuasiDefiniteDelta);
   }();
   Eigen::SparseMatrix<double>& kkt = assembly.matrix();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
-  ldlt.analyzePattern(kkt);
+  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
+  cholesky.analyzePattern(kkt);
   // C = [C_y C_p] split by column (C_p is square and invertible), and LU of C_p.
   std::vector<Eigen::Index> free_index, dependent_index, column_position(static_cast<size_t>(n), 0);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -235,13 +236,27 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     }
   };
   form_model();
-  // K x with delta = 0 in the constraint block.
-  auto exact_product = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd y = kkt.selfadjointView<Eigen::Lower>() * x;
-    y.tail(m) += kQuasiDefiniteDelta * x.tail(m);
-    return y;
-  };
   double mu = std::max(kMinMu, options.initial_mu), decrease_factor = 2.0;
+  // K [x; v] with delta = 0 in the constraint block: [(J'J + mu D + C'C) x + C'v; C x], from
+  // the Jacobian [J; C] itself (the assembled matrix holds C'C / delta, too large to subtract).
+  auto exact_product = [&](const Eigen::VectorXd& xv) {
+    const auto jacobian = current.Jacobian();
+    const Eigen::VectorXd jx = jacobian * xv.head(n);
+    Eigen::VectorXd out(n + m);
+    out.head(n) = jacobian.transpose() * jx + mu * damping.cwiseProduct(xv.head(n)) +
+                  jacobian.bottomRows(m).transpose() * xv.tail(m);
+    out.tail(m) = jx.tail(m);
+    return out;
+  };
+  // The quasi-definite system's solution through the Cholesky factor: x from the eliminated
+  // system, then v = (C x - b) / delta.
+  auto quasi_definite_solve = [&](const Eigen::VectorXd& ab) {
+    const auto C = current.Jacobian().bottomRows(m);
+    Eigen::VectorXd xv(n + m);
+    xv.head(n) = cholesky.solve(ab.head(n) + (C.transpose() * ab.tail(m)) / kQuasiDefiniteDelta);
+    xv.tail(m) = (C * xv.head(n) - ab.tail(m)) / kQuasiDefiniteDelta;
+    return xv;
+  };
   // After a failed step: mu grows (faster each time, as in Ceres); false once it is too large.
   auto increase_damping = [&] {
     ++summary.unsuccessful_steps;
@@ -257,18 +272,19 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     for (Eigen::Index j = 0; j < n; ++j) {
       kkt.valuePtr()[kkt.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
     }
-    ldlt.factorize(kkt);
+    cholesky.factorize(kkt);
+    const bool factored = cholesky.info() == Eigen::Success;
     Eigen::VectorXd dz, sol;
-    auto refine = [&] { sol += ldlt.solve(rhs - exact_product(sol)); };
-    if (ldlt.info() == Eigen::Success) {
-      sol = ldlt.solve(rhs);
+    auto refine = [&] { sol += quasi_definite_solve(rhs - exact_product(sol)); };
+    if (factored) {
+      sol = quasi_definite_solve(rhs);
       for (int k = 0; k < kRefinementSteps; ++k) refine();
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the
       // projection). So dp is recomputed from dy alone: C_p dp = -C_y dy.
       dz = consistent_step(sol.head(n));
     }
-    if (ldlt.info() != Eigen::Success || !dz.allFinite()) {
+    if (!factored || !dz.allFinite()) {
       if (!increase_damping()) {
         summary.failed = true;
         summary.message = "the damped KKT system cannot be factored";

@@ -13,7 +13,8 @@
 //      dependent ones (Marquardt scaling as in Ceres' LM). Because C_p is invertible, dp is the
 //      linearised response of p to dy, so dz is the Gauss-Newton step of F(y) itself. The
 //      system is solved as a quasi-definite one (C'C added to the leading block, -1e-10 I in
-//      the lower one) by Eigen's sparse LDL', with iterative refinement; then dp is recomputed
+//      the lower one, which is then eliminated: CHOLMOD's Cholesky of J'J + mu D +
+//      (1 + 1e10) C'C, kkt_assembly.h), with iterative refinement; then dp is recomputed
 //      from dy through C_p dp = -C_y dy (sparse LU), so that the model's predicted decrease is
 //      that of the linearised projection to working precision;
 //   2. moves to z + dz and calls `project`, which replaces p by p(y + dy) (the exact

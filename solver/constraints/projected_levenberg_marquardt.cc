@@ -7,13 +7,13 @@
 #include <unordered_set>
 #include <vector>
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/SparseLU>
 #include <Eigen/SparseCore>
 #include <ceres/cost_function.h>
 #include <ceres/crs_matrix.h>
 
 #include "solver/constraints/kkt_assembly.h"
+#include "solver/constraints/kkt_solver.h"
 #include "solver/constraints/parameter_order.h"
 #include "solver/constraints/parameter_snapshot.h"
 
@@ -139,10 +139,10 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   std::vector<double> saved = Snapshot(*problem);
 
   // The KKT system with -delta I in the constraint block, a quasi-definite approximation, with
-  // that block eliminated (kkt_assembly.h): CHOLMOD factors the positive definite n x n matrix
-  // J'J + mu D + (1 + 1/delta) C'C; iterative refinement against the exact KKT matrix
-  // (delta = 0) removes the O(delta) error. The damping mu D is written into its diagonal in
-  // place for each trial.
+  // that block eliminated: KktAssembly assembles J'J + (1 + 1/delta) C'C, KktSolver factors it
+  // with mu D on its diagonal, and iterative refinement against the exact KKT matrix
+  // (delta = 0) removes the O(delta) error (kkt_solver.h). The damping mu D is written into
+  // the diagonal in place for each trial.
   KktAssembly assembly = [&] {
     std::unordered_map<const double*, int> offset;
     int at = 0;
@@ -171,8 +171,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     return KktAssembly(int(n), free_rows, int(m), std::move(blocks), kQuasiDefiniteDelta);
   }();
   Eigen::SparseMatrix<double>& kkt = assembly.matrix();
-  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
-  cholesky.analyzePattern(kkt);
+  KktSolver kkt_solver(kQuasiDefiniteDelta);
   // C = [C_y C_p] split by column (C_p is square and invertible), and LU of C_p.
   std::vector<Eigen::Index> free_index, dependent_index, column_position(static_cast<size_t>(n), 0);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -237,26 +236,6 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   };
   form_model();
   double mu = std::max(kMinMu, options.initial_mu), decrease_factor = 2.0;
-  // K [x; v] with delta = 0 in the constraint block: [(J'J + mu D + C'C) x + C'v; C x], from
-  // the Jacobian [J; C] itself (the assembled matrix holds C'C / delta, too large to subtract).
-  auto exact_product = [&](const Eigen::VectorXd& xv) {
-    const auto jacobian = current.Jacobian();
-    const Eigen::VectorXd jx = jacobian * xv.head(n);
-    Eigen::VectorXd out(n + m);
-    out.head(n) = jacobian.transpose() * jx + mu * damping.cwiseProduct(xv.head(n)) +
-                  jacobian.bottomRows(m).transpose() * xv.tail(m);
-    out.tail(m) = jx.tail(m);
-    return out;
-  };
-  // The quasi-definite system's solution through the Cholesky factor: x from the eliminated
-  // system, then v = (C x - b) / delta.
-  auto quasi_definite_solve = [&](const Eigen::VectorXd& ab) {
-    const auto C = current.Jacobian().bottomRows(m);
-    Eigen::VectorXd xv(n + m);
-    xv.head(n) = cholesky.solve(ab.head(n) + (C.transpose() * ab.tail(m)) / kQuasiDefiniteDelta);
-    xv.tail(m) = (C * xv.head(n) - ab.tail(m)) / kQuasiDefiniteDelta;
-    return xv;
-  };
   // After a failed step: mu grows (faster each time, as in Ceres); false once it is too large.
   auto increase_damping = [&] {
     ++summary.unsuccessful_steps;
@@ -272,12 +251,15 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     for (Eigen::Index j = 0; j < n; ++j) {
       kkt.valuePtr()[kkt.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
     }
-    cholesky.factorize(kkt);
-    const bool factored = cholesky.info() == Eigen::Success;
+    const bool factored = kkt_solver.Factor(kkt);
     Eigen::VectorXd dz, sol;
-    auto refine = [&] { sol += quasi_definite_solve(rhs - exact_product(sol)); };
+    auto refine = [&] {
+      const auto jacobian = current.Jacobian();
+      sol += kkt_solver.Solve(jacobian, m,
+                              rhs - KktSolver::ExactProduct(jacobian, m, mu, damping, sol));
+    };
     if (factored) {
-      sol = quasi_definite_solve(rhs);
+      sol = kkt_solver.Solve(current.Jacobian(), m, rhs);
       for (int k = 0; k < kRefinementSteps; ++k) refine();
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the

@@ -50,8 +50,8 @@ TEST(KktAssemblyTest, MatchesTheSparseProductsOnABlockStructuredJacobian) {
   const Eigen::MatrixXd got = Eigen::MatrixXd(assembly.matrix());
   // Sums of a few products of numbers below 2 in magnitude, the C'C ones times 1001: rounding
   // is below 1e-13 relative to the largest entry.
-  EXPECT_LT((got - lower).cwiseAbs().maxCoeff(), 1e-13 * lower.cwiseAbs().maxCoeff()) << "got\n" << got << "\nexpected\n"
-                                                        << lower;
+  EXPECT_LT((got - lower).cwiseAbs().maxCoeff(), 1e-13 * lower.cwiseAbs().maxCoeff())
+      << "got\n" << got << "\nexpected\n" << lower;
   EXPECT_LT((g - J.transpose() * r.head(free_rows)).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_LT((jtj_diagonal - (J.transpose() * J).diagonal()).cwiseAbs().maxCoeff(), 1e-13);
   // Each column's first stored entry is its diagonal (the solver writes the damping there).

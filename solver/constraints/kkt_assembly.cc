@@ -31,13 +31,13 @@ KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
     l.block = std::move(b);
     layout_.push_back(std::move(l));
   }
-  kkt_.resize(n_, n_);
-  kkt_.setFromTriplets(t.begin(), t.end());
-  kkt_.makeCompressed();
+  matrix_.resize(n_, n_);
+  matrix_.setFromTriplets(t.begin(), t.end());
+  matrix_.makeCompressed();
   auto index_of = [&](int row, int col) {
-    const int* begin = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[col];
-    const int* end = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[col + 1];
-    return int(std::lower_bound(begin, end, row) - kkt_.innerIndexPtr());
+    const int* begin = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col];
+    const int* end = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col + 1];
+    return int(std::lower_bound(begin, end, row) - matrix_.innerIndexPtr());
   };
   for (Layout& l : layout_) {
     const std::vector<int>& cols = l.block.columns;
@@ -53,8 +53,8 @@ KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
 
 void KktAssembly::Fill(const ceres::CRSMatrix& jacobian, const double* residuals,
                        Eigen::VectorXd* g, Eigen::VectorXd* jtj_diagonal) {
-  double* values = kkt_.valuePtr();
-  std::fill(values, values + kkt_.nonZeros(), 0.0);
+  double* values = matrix_.valuePtr();
+  std::fill(values, values + matrix_.nonZeros(), 0.0);
   g->setZero(n_);
   jtj_diagonal->setZero(n_);
   for (const Layout& l : layout_) {

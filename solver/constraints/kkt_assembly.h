@@ -7,9 +7,10 @@
 // is solved by eliminating v = (C x - b) / delta, which leaves
 //     (J'J + (1 + 1/delta) C'C) x = a + C'b / delta.
 // This class assembles that n x n matrix's lower triangle. It is positive definite when C has
-// full row rank on columns where J'J is singular (in DIRTREL: C_p is invertible), so a
-// supernodal Cholesky factors it. (Before, Eigen's simplicial LDL' factored the whole
-// (n + m) x (n + m) system: at nx = 12 that was 3x slower per factorisation; README, Speed.)
+// full row rank on columns where J'J is singular (in DIRTREL: C_p is invertible), so
+// CHOLMOD's Cholesky factors it (kkt_solver.h). (Before, Eigen's simplicial LDL' factored the
+// whole (n + m) x (n + m) system: at nx = 12 that was 2-3x slower per factorisation, measured
+// once; the whole projected solve 2.0x slower, README, Speed.)
 // Every residual block contributes a dense Gram matrix J_b' J_b on its own columns. Eigen's
 // sparse product J' * J, the triplet list and the pattern analysis were rebuilt after every
 // accepted step before; at nx = 12 that was about half of an iteration (perf).
@@ -45,7 +46,7 @@ class KktAssembly {
 
   // J'J + (1 + 1/delta) C'C: column-major lower triangle, n x n; its pattern never changes,
   // and each column's first stored entry is its diagonal.
-  Eigen::SparseMatrix<double>& matrix() { return kkt_; }
+  Eigen::SparseMatrix<double>& matrix() { return matrix_; }
 
  private:
   struct Layout {
@@ -56,7 +57,7 @@ class KktAssembly {
   int n_, free_rows_;
   double constraint_weight_;  // 1 + 1/delta
   std::vector<Layout> layout_;
-  Eigen::SparseMatrix<double> kkt_;
+  Eigen::SparseMatrix<double> matrix_;
   std::vector<int> local_;  // column -> position in the current block, else -1
   Eigen::MatrixXd dense_, gram_;  // scratch, reused by every block
   Eigen::VectorXd jr_;

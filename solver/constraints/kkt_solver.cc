@@ -8,7 +8,8 @@ struct KktSolver::Factorisation {
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
 };
 
-KktSolver::KktSolver(double delta) : delta_(delta), factorisation_(std::make_unique<Factorisation>()) {}
+KktSolver::KktSolver(double delta)
+    : delta_(delta), factorisation_(std::make_unique<Factorisation>()) {}
 
 KktSolver::~KktSolver() = default;
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/random_block_jacobian.h"
+
 namespace dirtrel {
 namespace {
 
@@ -16,23 +18,10 @@ TEST(KktAssemblyTest, MatchesTheSparseProductsOnABlockStructuredJacobian) {
   std::vector<KktAssembly::Block> blocks = {
       {0, 2, {0, 1, 2}}, {2, 1, {2, 3}}, {3, 2, {6, 4, 5}}, {5, 2, {1, 3, 4}}, {7, 1, {5, 6}}};
   std::mt19937 rng(7);
+  const RandomBlockJacobian jac = MakeRandomBlockJacobian(free_rows + m, n, blocks, &rng);
+  const ceres::CRSMatrix& crs = jac.crs;
+  const Eigen::MatrixXd& dense = jac.dense;
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  ceres::CRSMatrix crs;
-  crs.num_rows = free_rows + m;
-  crs.num_cols = n;
-  crs.rows.push_back(0);
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(free_rows + m, n);
-  for (const auto& b : blocks) {
-    for (int i = 0; i < b.rows; ++i) {
-      for (int c : b.columns) {
-        const double v = u(rng);
-        dense(b.first_row + i, c) = v;
-        crs.cols.push_back(c);
-        crs.values.push_back(v);
-      }
-      crs.rows.push_back(int(crs.cols.size()));
-    }
-  }
   Eigen::VectorXd r(free_rows + m);
   for (int i = 0; i < r.size(); ++i) r[i] = u(rng);
   const double delta = 1e-3;

@@ -11,42 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "solver/constraints/kkt_assembly.h"
+#include "tests/support/random_block_jacobian.h"
 
 namespace dirtrel {
 namespace {
-
-struct BlockJacobian {
-  ceres::CRSMatrix crs;
-  Eigen::MatrixXd dense;
-  KktSolver::Jacobian Map() const {
-    return {crs.num_rows, crs.num_cols, Eigen::Index(crs.values.size()), crs.rows.data(),
-            crs.cols.data(), crs.values.data()};
-  }
-};
-
-// Random values in each block's rows and columns.
-BlockJacobian RandomJacobian(int rows, int columns, const std::vector<KktAssembly::Block>& blocks,
-                             unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  BlockJacobian j;
-  j.crs.num_rows = rows;
-  j.crs.num_cols = columns;
-  j.crs.rows.push_back(0);
-  j.dense = Eigen::MatrixXd::Zero(rows, columns);
-  for (const auto& b : blocks) {
-    for (int i = 0; i < b.rows; ++i) {
-      for (int c : b.columns) {
-        const double v = u(rng);
-        j.dense(b.first_row + i, c) = v;
-        j.crs.cols.push_back(c);
-        j.crs.values.push_back(v);
-      }
-      j.crs.rows.push_back(int(j.crs.cols.size()));
-    }
-  }
-  return j;
-}
 
 TEST(KktSolverTest, RefinedSolveMatchesTheExactKktSystem) {
   // 8 columns: free 0..3, dependent 4..7, held by 4 constraint rows whose dependent part is
@@ -55,7 +23,8 @@ TEST(KktSolverTest, RefinedSolveMatchesTheExactKktSystem) {
   const std::vector<KktAssembly::Block> blocks = {
       {0, 2, {0, 1, 4}}, {2, 2, {2, 3, 5, 6}}, {4, 1, {7, 1}},   // J
       {5, 2, {0, 4, 5}}, {7, 2, {2, 6, 7}}};                      // C
-  const BlockJacobian jac = RandomJacobian(free_rows + m, n, blocks, 11);
+  std::mt19937 rng(11);
+  const RandomBlockJacobian jac = MakeRandomBlockJacobian(free_rows + m, n, blocks, &rng);
   const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(free_rows + m, -1.0, 1.5);
   const double delta = 1e-10, mu = 0.3;
   Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
@@ -67,7 +36,7 @@ TEST(KktSolverTest, RefinedSolveMatchesTheExactKktSystem) {
   Eigen::SparseMatrix<double>& matrix = assembly.matrix();
   for (int k = 0; k < n; ++k) matrix.valuePtr()[matrix.outerIndexPtr()[k]] += mu * d[k];
 
-  KktSolver solver(delta);
+  KktSolver solver(assembly.delta());
   ASSERT_TRUE(solver.Factor(matrix));
   Eigen::VectorXd rhs(n + m);
   rhs.head(n) = -g;

@@ -11,6 +11,7 @@ KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
                          std::vector<Block> blocks, double delta)
     : n_(num_columns),
       free_rows_(free_rows),
+      delta_(delta),
       constraint_weight_(1.0 + 1.0 / delta),
       local_(size_t(num_columns), -1) {
   if (!(delta > 0.0)) throw std::logic_error("KktAssembly: delta must be > 0");

@@ -47,6 +47,8 @@ class KktAssembly {
   // J'J + (1 + 1/delta) C'C: column-major lower triangle, n x n; its pattern never changes,
   // and each column's first stored entry is its diagonal.
   Eigen::SparseMatrix<double>& matrix() { return matrix_; }
+  // The quasi-definite regularisation the matrix was assembled with (for KktSolver).
+  double delta() const { return delta_; }
 
  private:
   struct Layout {
@@ -55,7 +57,7 @@ class KktAssembly {
     std::vector<int> gram_index;  // columns x columns of the Gram matrix -> value index, or -1
   };
   int n_, free_rows_;
-  double constraint_weight_;  // 1 + 1/delta
+  double delta_, constraint_weight_;  // constraint_weight_ = 1 + 1/delta
   std::vector<Layout> layout_;
   Eigen::SparseMatrix<double> matrix_;
   std::vector<int> local_;  // column -> position in the current block, else -1

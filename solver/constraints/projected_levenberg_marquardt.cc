@@ -170,8 +170,8 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     }
     return KktAssembly(int(n), free_rows, int(m), std::move(blocks), kQuasiDefiniteDelta);
   }();
-  Eigen::SparseMatrix<double>& kkt = assembly.matrix();
-  KktSolver kkt_solver(kQuasiDefiniteDelta);
+  Eigen::SparseMatrix<double>& matrix = assembly.matrix();
+  KktSolver kkt_solver(assembly.delta());
   // C = [C_y C_p] split by column (C_p is square and invertible), and LU of C_p.
   std::vector<Eigen::Index> free_index, dependent_index, column_position(static_cast<size_t>(n), 0);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -201,7 +201,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     assembly.Fill(current.jacobian, current.residuals.data(), &g, &jtj_diagonal);
     for (Eigen::Index j = 0; j < n; ++j) {
       // In a compressed lower triangle the diagonal is each column's first entry.
-      undamped_diagonal[j] = kkt.valuePtr()[kkt.outerIndexPtr()[j]];
+      undamped_diagonal[j] = matrix.valuePtr()[matrix.outerIndexPtr()[j]];
       damping[j] = is_free[j] > 0.0 ? std::clamp(jtj_diagonal[j], kMinDiagonal, kMaxDiagonal)
                                     : 0.0;
     }
@@ -249,9 +249,9 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       break;
     }
     for (Eigen::Index j = 0; j < n; ++j) {
-      kkt.valuePtr()[kkt.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
+      matrix.valuePtr()[matrix.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
     }
-    const bool factored = kkt_solver.Factor(kkt);
+    const bool factored = kkt_solver.Factor(matrix);
     Eigen::VectorXd dz, sol;
     auto refine = [&] {
       const auto jacobian = current.Jacobian();

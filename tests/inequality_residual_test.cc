@@ -149,6 +149,32 @@ TEST(InequalityResidualPenalty, WrongJacobianIsCaught) {
   EXPECT_FALSE(check_inactive.ok()) << "a 1e-3 error in an inactive row went unnoticed";
 }
 
+TEST(InequalityResidualPenalty, InactiveSlopesReportTheLinearValueEverywhere) {
+  // PenaltyState::inactive_slopes (the projected LM's piecewise model): no max(0, .), so the
+  // inactive row 1 is sqrt(rho) (lambda/rho - g) = 2 (0.1 - 0.87) = -1.54 with the active
+  // slope, and the active rows are unchanged.
+  Fixture f(InequalityMode::kPenalty);
+  std::vector<double> plain, r;
+  std::vector<std::vector<double>> plain_jac, jac;
+  ASSERT_TRUE(testing::EvaluateResiduals(*f.cost, kPenaltyPoint, &plain, &plain_jac));
+  f.state->inactive_slopes = true;
+  ASSERT_TRUE(testing::EvaluateResiduals(*f.cost, kPenaltyPoint, &r, &jac));
+  const std::vector<double> g = HandG(kPenaltyPoint[0]);
+  EXPECT_NEAR(r[1], 2.0 * (kLambda[1] / kRho - g[1]), 1e-14);  // rounding only
+  EXPECT_LT(r[1], -1.5);
+  // d r_1 / dx = -sqrt(rho) grad g_1 = -2 (-2 x0, 0, -0.3) = (2.4, 0, 0.6); rounding only.
+  EXPECT_NEAR(jac[0][3], 2.4, 1e-14);
+  EXPECT_EQ(jac[0][4], 0.0);
+  EXPECT_NEAR(jac[0][5], 0.6, 1e-14);
+  for (int i : {0, 2}) {
+    EXPECT_EQ(r[size_t(i)], plain[size_t(i)]) << "active row " << i;
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(jac[0][size_t(3 * i + j)], plain_jac[0][size_t(3 * i + j)]);
+  }
+  // And its Jacobian is the linear residual's everywhere (no kink left to avoid).
+  const auto check = testing::CheckJacobians(*f.cost, kPenaltyPoint);
+  EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
+}
+
 // ---- barrier mode ----
 
 TEST(InequalityResidualBarrier, ValuesMatchClosedForm) {

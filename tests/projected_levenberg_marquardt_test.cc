@@ -13,6 +13,10 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
+#include "solver/constraints/constraint_block.h"
+#include "solver/constraints/inequality_residual.h"
+#include "solver/constraints/penalty_state.h"
+
 namespace dirtrel {
 namespace {
 
@@ -61,6 +65,18 @@ struct ReducedCost {  // every cost residual with p = p(y)
   }
 };
 
+// g(y) = R^2 - |y|^2 >= 0: a disc that excludes the unconstrained minimiser.
+struct Disc {
+  double radius;
+  template <typename T>
+  bool operator()(const T* y, T* g) const {
+    g[0] = T(radius * radius) - y[0] * y[0] - y[1] * y[1];
+    return true;
+  }
+};
+constexpr double kDiscRadius = 0.6;
+constexpr double kDiscRho = 1e6;  // DIRTREL's penalties reach 1e6-1e9
+
 class ProjectedLmTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -79,24 +95,42 @@ class ProjectedLmTest : public ::testing::Test {
     options_.function_tolerance = 1e-15;
     options_.parameter_tolerance = 1e-14;
   }
+  // The disc as a PHR penalty residual (lambda = 0, rho = kDiscRho) on y.
+  ceres::ResidualBlockId AddDisc(ceres::Problem* problem, double* y) {
+    auto block = std::make_shared<ConstraintBlock>();
+    block->kind = ConstraintKind::kInequality;
+    block->size = 1;
+    block->lambda = {0.0};
+    block->delta = {1.0};
+    block->rho = kDiscRho;
+    return problem->AddResidualBlock(
+        new InequalityResidual(
+            std::make_shared<ceres::AutoDiffCostFunction<Disc, 1, 2>>(new Disc{kDiscRadius}),
+            block, state_),
+        nullptr, y);
+  }
   // The exact recursion, as DIRTREL's ProjectLiftedVariables.
   bool Project() {
     p1_ = y_[0] * y_[0] + y_[1];
     p2_ = p1_ * y_[1] + std::sin(y_[0]);
     return true;
   }
-  void Reference(double* y) const {
+  // With `disc`, the reduced problem includes the disc's penalty.
+  void Reference(double* y, bool disc = false) {
     y[0] = 0.0;
     y[1] = 0.0;
     ceres::Problem reduced;
     reduced.AddResidualBlock(new ceres::AutoDiffCostFunction<ReducedCost, 4, 2>(new ReducedCost),
                              nullptr, y);
+    if (disc) AddDisc(&reduced, y);
     ceres::Solver::Options o;
     o.function_tolerance = o.parameter_tolerance = o.gradient_tolerance = 1e-16;
+    o.max_num_iterations = 1000;  // Ceres' LM crawls onto the disc's boundary too
     ceres::Solver::Summary s;
     ceres::Solve(o, &reduced, &s);
     ASSERT_EQ(s.termination_type, ceres::CONVERGENCE) << s.BriefReport();
   }
+  std::shared_ptr<PenaltyState> state_ = std::make_shared<PenaltyState>();
 
   ceres::Problem problem_;
   double y_[2] = {0.0, 0.0};
@@ -122,6 +156,49 @@ TEST_F(ProjectedLmTest, ReachesTheReducedProblemsMinimiserWithExactConstraints) 
   // The returned point is a projected one: the recursion holds to rounding.
   EXPECT_NEAR(p1_, y_[0] * y_[0] + y_[1], 1e-14);
   EXPECT_NEAR(p2_, p1_ * y_[1] + std::sin(y_[0]), 1e-14);
+}
+
+TEST_F(ProjectedLmTest, PiecewiseModelOfAPenalisedInequalityAvoidsRejectedSteps) {
+  // The disc cuts off the minimiser above, and the start y = 0 lies inside it: the solve must
+  // cross onto the disc's boundary, where the penalty (rho = 1e6) is inactive at the start
+  // and zero in the Gauss-Newton model. The same solve runs twice from the same start:
+  // with the penalty rows as Ceres evaluates them, and with the piecewise model (step 4).
+  double unconstrained[2];
+  Reference(unconstrained);
+  ASSERT_GT(std::hypot(unconstrained[0], unconstrained[1]), 1.2 * kDiscRadius);
+  double reference[2];
+  Reference(reference, /*disc=*/true);
+  const ceres::ResidualBlockId disc = AddDisc(&problem_, y_);
+
+  const ProjectedLmSummary plain =
+      SolveProjectedLm(&problem_, [this] { return Project(); }, options_);
+  ASSERT_TRUE(plain.converged) << plain.message;
+  // The penalised minimiser's Hessian has condition ~rho: both solvers end within ~1e-9 of
+  // it along the boundary normal; 1e-7 leaves two orders for the tangent direction.
+  EXPECT_NEAR(y_[0], reference[0], 1e-7);
+  EXPECT_NEAR(y_[1], reference[1], 1e-7);
+  EXPECT_EQ(plain.working_set_rows, 0);
+
+  y_[0] = y_[1] = 0.0;
+  options_.inequality_residuals = {disc};
+  state_->inactive_slopes = true;
+  const ProjectedLmSummary piecewise =
+      SolveProjectedLm(&problem_, [this] { return Project(); }, options_);
+  state_->inactive_slopes = false;
+  ASSERT_TRUE(piecewise.converged) << piecewise.message;
+  EXPECT_NEAR(y_[0], reference[0], 1e-7);
+  EXPECT_NEAR(y_[1], reference[1], 1e-7);
+  // The disc's row entered the model where the step crossed it.
+  EXPECT_GE(piecewise.working_set_rows, 1);
+  // Without the piecewise model LM first steps through the boundary and is rejected (F rises
+  // by up to rho (R^2 - |y|^2)^2 / 2), then shrinks its trust region until it lands near it.
+  EXPECT_LT(piecewise.unsuccessful_steps, plain.unsuccessful_steps)
+      << piecewise.unsuccessful_steps << " against " << plain.unsuccessful_steps;
+  EXPECT_LT(piecewise.iterations(), plain.iterations());
+  // Both stop at the same F: the returned cost takes max(0, .) (the row is active there: a
+  // penalty solution sits just outside the disc).
+  EXPECT_LT(kDiscRadius * kDiscRadius - y_[0] * y_[0] - y_[1] * y_[1], 0.0);
+  EXPECT_NEAR(piecewise.final_cost, plain.final_cost, 1e-12 * plain.final_cost);
 }
 
 TEST_F(ProjectedLmTest, WithoutTheProjectionTheConstraintsDrift) {

@@ -120,14 +120,22 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     std::string failure;
     if (options.projection) {
       projected_options.max_iterations = solver_options.max_num_iterations;
+      // Penalty mode: the inequalities' inactive rows carry their slopes for the LM's
+      // working-set model.
+      const bool working_set = state.inequality_mode == InequalityMode::kPenalty;
+      projected_options.inequality_residuals.clear();
+      if (working_set) projected_options.inequality_residuals = pp->InequalityResidualBlocks();
+      state.inactive_slopes = working_set;
       const ProjectedLmSummary summary =
           SolveProjectedLm(&problem, options.projection, projected_options);
+      state.inactive_slopes = false;
       inner = summary.iterations();
       if (options.ceres_progress) {
         std::printf(
-            "  projected LM: %s after %d successful / %d unsuccessful steps, F %.9e -> %.9e\n",
+            "  projected LM: %s after %d successful / %d unsuccessful steps (%d working-set "
+            "rows), F %.9e -> %.9e\n",
             summary.message.c_str(), summary.successful_steps, summary.unsuccessful_steps,
-            summary.initial_cost, summary.final_cost);
+            summary.working_set_rows, summary.initial_cost, summary.final_cost);
       }
       inner_converged = summary.converged;
       if (summary.failed && inner == 0) failure = summary.message;

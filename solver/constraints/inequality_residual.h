@@ -2,7 +2,9 @@
 //
 //   penalty (PHR augmented Lagrangian):  r = sqrt(rho) max(0, lambda/rho + s delta - g)
 //       1/2 r^2 is the Powell-Hestenes-Rockafellar term; lambda <- max(0, lambda - rho g).
-//       s = PenaltyState::inequality_shift is 0 except to push into the interior.
+//       s = PenaltyState::inequality_shift is 0 except to push into the interior. With
+//       PenaltyState::inactive_slopes the max is left out: r = sqrt(rho) (lambda/rho + s delta
+//       - g), negative where inactive, for a caller that takes the max itself.
 //   barrier:                             r = sqrt(mu) sqrt(2 phi(g / delta))   (log_barrier.h)
 //       rejects g <= 0, so Ceres never accepts a step that leaves the strictly feasible set.
 //
@@ -44,7 +46,7 @@ class InequalityResidual final : public PenaltyDecorator {
     }
     const double rho = block_->rho, s = std::sqrt(rho);
     const double shift = block_->lambda[i] / rho + state_->inequality_shift * delta;
-    if (shift - g > 0.0) {
+    if (shift - g > 0.0 || state_->inactive_slopes) {
       *value = s * (shift - g);
       *slope = -s;
     } else {

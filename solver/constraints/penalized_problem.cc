@@ -137,6 +137,14 @@ void PenalizedProblem::SetPenalty(double rho) {
   for (auto& block : penalized_) block->rho = rho;
 }
 
+std::vector<ceres::ResidualBlockId> PenalizedProblem::InequalityResidualBlocks() const {
+  std::vector<ceres::ResidualBlockId> ids;
+  for (size_t k = 0; k < constraints_.size(); ++k) {
+    if (constraints_[k]->kind == ConstraintKind::kInequality) ids.push_back(constraint_ids_[k]);
+  }
+  return ids;
+}
+
 std::vector<ceres::ResidualBlockId> PenalizedProblem::SetProjected(
     const std::vector<int>& blocks) {
   std::vector<ceres::ResidualBlockId> ids;

@@ -113,6 +113,8 @@ class PenalizedProblem {
   // open. Returns false (multipliers unchanged) if the evaluation fails.
   bool EstimateEqualityMultipliers();
   bool HasInequalities() const;
+  // The residual blocks of every inequality, for SolveProjectedLm's working-set model.
+  std::vector<ceres::ResidualBlockId> InequalityResidualBlocks() const;
   // Marks the equality blocks `blocks` (indices as in constraint_block) as restored by a
   // projection (ConstraintBlock::projected): rho = 1 (their residual is c), lambda = 0, and no
   // outer update touches them. Returns their residual blocks, for SolveProjectedLm.

@@ -19,6 +19,11 @@ struct PenaltyState {
   // by a margin. The outer loop uses it once, to reach a strictly feasible point before the
   // switch to barriers (a PHR solution sits on the boundary, g ~ -1e-8).
   double inequality_shift = 0.0;
+  // Penalty mode: the inequality residuals leave out their max(0, .) and report the linear
+  // sqrt(rho) (lambda/rho + shift delta - g), negative where inactive, with its slope. Set
+  // only while the projected LM evaluates: it takes the max itself and uses the inactive
+  // rows' values and slopes for its piecewise model (projected_levenberg_marquardt.h).
+  bool inactive_slopes = false;
 };
 
 }  // namespace dirtrel

@@ -32,23 +32,44 @@ constexpr int kRefinementSteps = 2;
 // dominated by rounding; on the cart-pole at N = 101 every step then predicted an increase and
 // the solve froze at a violation of 4.9e-6 (README, Speed).
 constexpr int kMaxExtraRefinementSteps = 20;
+// Re-solves per iteration that take newly crossed inequality rows into the model (step 4).
+constexpr int kMaxWorkingSetPasses = 10;
+
+using RowMajorMap = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>>;
 
 // F, r = [r_free; c] and J = [J; C] at the current parameter values (columns: the variable
-// blocks; rows: the free residual blocks, then the projected ones).
+// blocks; rows: the free residual blocks, then the projected ones). With penalised
+// inequalities (step 4), `linear` and `slopes` hold their rows before the max(0, .), and
+// `model` and `jacobian` the rows the Gauss-Newton model uses.
 struct Evaluation {
   double cost = 0.0;
-  std::vector<double> residuals;
-  ceres::CRSMatrix jacobian;
-  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> Jacobian() const {
+  std::vector<double> residuals;  // r, with max(0, .) taken on the inequality rows
+  std::vector<double> model;      // r, except the working set's rows: their linear values
+  std::vector<double> linear;     // r before max(0, .)
+  ceres::CRSMatrix jacobian;      // J, with the inactive inequality rows outside it zeroed
+  std::vector<double> slopes;     // J's values before that
+  RowMajorMap Jacobian() const {
     return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(jacobian.values.size()),
             jacobian.rows.data(), jacobian.cols.data(), jacobian.values.data()};
   }
+  RowMajorMap Slopes() const {
+    return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(slopes.size()),
+            jacobian.rows.data(), jacobian.cols.data(), slopes.data()};
+  }
 };
 
+// `inequality_row` marks the rows whose max(0, .) is taken here (empty: none).
 bool Evaluate(ceres::Problem* problem, const ceres::Problem::EvaluateOptions& options,
-              Evaluation* out) {
+              const std::vector<char>& inequality_row, Evaluation* out) {
   if (!problem->Evaluate(options, &out->cost, &out->residuals, nullptr, &out->jacobian)) {
     return false;
+  }
+  if (!inequality_row.empty()) {
+    out->linear = out->residuals;
+    out->slopes = out->jacobian.values;
+    for (size_t i = 0; i < inequality_row.size(); ++i) {
+      if (inequality_row[i]) out->residuals[i] = std::max(0.0, out->residuals[i]);
+    }
   }
   // F summed here, in a fixed order.
   out->cost = 0.5 * Eigen::Map<const Eigen::VectorXd>(out->residuals.data(),
@@ -89,6 +110,51 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       constraint_rows += problem->GetCostFunctionForResidualBlock(id)->num_residuals();
     }
   }
+  // Step 4: the free rows that are penalised inequalities, and the working set: the inactive
+  // ones that the model holds with their linear values.
+  std::vector<char> inequality_row, in_model;
+  {
+    const std::unordered_set<ceres::ResidualBlockId> inequalities(
+        options.inequality_residuals.begin(), options.inequality_residuals.end());
+    std::vector<char> rows_of(size_t(free_rows), 0);
+    int row = 0;
+    for (size_t k = 0; k < eval.residual_blocks.size() && row < free_rows; ++k) {
+      const ceres::ResidualBlockId id = eval.residual_blocks[k];
+      const int rows = problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+      if (inequalities.count(id) > 0) std::fill_n(rows_of.begin() + row, rows, 1);
+      row += rows;
+    }
+    if (!inequalities.empty()) {
+      inequality_row = std::move(rows_of);
+      in_model.assign(size_t(free_rows), 0);
+    }
+  }
+  const bool piecewise = !inequality_row.empty();
+  auto inactive = [&](const Evaluation& e, size_t i) {
+    return inequality_row[i] && e.linear[i] <= 0.0;
+  };
+  // The model's rows: an inactive inequality row enters with its linear value and slope if it
+  // is in the working set, and not at all (zero) otherwise.
+  auto mask = [&](Evaluation* e) {
+    if (!piecewise) return;
+    e->model = e->residuals;
+    e->jacobian.values = e->slopes;
+    for (size_t i = 0; i < size_t(free_rows); ++i) {
+      if (!inactive(*e, i)) continue;
+      if (in_model[i]) {
+        e->model[i] = e->linear[i];
+      } else {
+        for (int k = e->jacobian.rows[i]; k < e->jacobian.rows[i + 1]; ++k) {
+          e->jacobian.values[size_t(k)] = 0.0;
+        }
+      }
+    }
+  };
+  auto evaluate = [&](Evaluation* e) {
+    if (!Evaluate(problem, eval, inequality_row, e)) return false;
+    mask(e);
+    return true;
+  };
   // The variable part of z, in the Jacobian's column order; 1 marks a free (damped) column.
   std::vector<int> sizes;
   std::vector<double> free_column;
@@ -130,7 +196,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   };
 
   Evaluation current, trial;
-  if (!project() || !Evaluate(problem, eval, &current)) {
+  if (!project() || !evaluate(&current)) {
     summary.failed = true;
     summary.message = "cannot evaluate the starting point";
     return summary;
@@ -194,17 +260,21 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     return out;
   };
   Eigen::VectorXd rhs(n + m), g, jtj_diagonal, undamped_diagonal(n), damping(n);
-  auto form_model = [&] {
-    // H + C'C: adding C'C changes no solution (C dz = 0 there, so it only shifts nu) but makes
-    // the leading block positive definite on the dependent columns too (C_p is invertible),
-    // so that with -delta I below the matrix is quasi-definite.
-    assembly.Fill(current.jacobian, current.residuals.data(), &g, &jtj_diagonal);
+  // H + C'C: adding C'C changes no solution (C dz = 0 there, so it only shifts nu) but makes
+  // the leading block positive definite on the dependent columns too (C_p is invertible), so
+  // that with -delta I below the matrix is quasi-definite.
+  auto fill_model = [&] {
+    assembly.Fill(current.jacobian, (piecewise ? current.model : current.residuals).data(), &g,
+                  &jtj_diagonal);
     for (Eigen::Index j = 0; j < n; ++j) {
       // In a compressed lower triangle the diagonal is each column's first entry.
       undamped_diagonal[j] = matrix.valuePtr()[matrix.outerIndexPtr()[j]];
       damping[j] = is_free[j] > 0.0 ? std::clamp(jtj_diagonal[j], kMinDiagonal, kMaxDiagonal)
                                     : 0.0;
     }
+  };
+  auto form_model = [&] {
+    fill_model();
     // The linearised constraint is C dz = 0, not -c: the projection defines p, and whatever c
     // it leaves (rounding, or a linearisation that differs from the defect's in the last
     // digits) is not something a step can remove. With -c, dp = -C_p^-1 c survives as dy -> 0
@@ -243,28 +313,54 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     decrease_factor *= 2.0;
     return mu <= kMaxMu;
   };
+  // Set after a step whose working set made the piecewise model predict no decrease: the next
+  // step, with the same mu, is solved without one.
+  bool plain_step = false;
   while (summary.iterations() < options.max_iterations) {
     if (options.stop_requested && options.stop_requested()) {
       summary.message = "interrupted";
       break;
     }
-    for (Eigen::Index j = 0; j < n; ++j) {
-      matrix.valuePtr()[matrix.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
-    }
-    const bool factored = kkt_solver.Factor(matrix);
     Eigen::VectorXd dz, sol;
-    auto refine = [&] {
+    auto refine = [&](const Eigen::VectorXd& b, Eigen::VectorXd* x) {
       const auto jacobian = current.Jacobian();
-      sol += kkt_solver.Solve(jacobian, m,
-                              rhs - KktSolver::ExactProduct(jacobian, m, mu, damping, sol));
+      *x += kkt_solver.Solve(jacobian, m,
+                             b - KktSolver::ExactProduct(jacobian, m, mu, damping, *x));
     };
-    if (factored) {
+    auto compute_step = [&] {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        matrix.valuePtr()[matrix.outerIndexPtr()[j]] = undamped_diagonal[j] + mu * damping[j];
+      }
+      if (!kkt_solver.Factor(matrix)) return false;
       sol = kkt_solver.Solve(current.Jacobian(), m, rhs);
-      for (int k = 0; k < kRefinementSteps; ++k) refine();
+      for (int k = 0; k < kRefinementSteps; ++k) refine(rhs, &sol);
       // The refined solution's error is relative to |rhs| = |J'r|, which the penalties make
       // large; in dp it is what the model gets wrong against p's true response (the
       // projection). So dp is recomputed from dy alone: C_p dp = -C_y dy.
       dz = consistent_step(sol.head(n));
+      return true;
+    };
+    bool factored = compute_step();
+    // Step 4: inactive inequality rows that the step crosses (linearised) join the model, and
+    // the step is solved again.
+    for (int pass = 0; piecewise && !plain_step && factored && dz.allFinite() &&
+                       pass < kMaxWorkingSetPasses;
+         ++pass) {
+      const Eigen::VectorXd change = current.Slopes().topRows(free_rows) * dz;
+      int added = 0;
+      for (size_t i = 0; i < size_t(free_rows); ++i) {
+        if (inactive(current, i) && !in_model[i] &&
+            current.linear[i] + change[Eigen::Index(i)] > 0.0) {
+          in_model[i] = 1;
+          ++added;
+        }
+      }
+      if (added == 0) break;
+      summary.working_set_rows += added;
+      mask(&current);
+      fill_model();
+      rhs.head(n) = -g;
+      factored = compute_step();
     }
     if (!factored || !dz.allFinite()) {
       if (!increase_damping()) {
@@ -286,18 +382,38 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     };
     double predicted = model_decrease();
     for (int k = 0; k < kMaxExtraRefinementSteps && !(predicted > 0.0); ++k) {
-      refine();
+      refine(rhs, &sol);
       dz = consistent_step(sol.head(n));
       predicted = model_decrease();
     }
 
+    // The ratio's prediction: the quadratic model, or with inequalities the piecewise one,
+    // max(0, .) taken on every inequality row's linearisation.
+    double expected = predicted;
+    if (piecewise && predicted > 0.0) {
+      const Eigen::VectorXd change = current.Slopes().topRows(free_rows) * dz;
+      double model_cost = 0.0;
+      for (size_t i = 0; i < size_t(free_rows); ++i) {
+        double t = (inequality_row[i] ? current.linear[i] : current.residuals[i]) +
+                   change[Eigen::Index(i)];
+        if (inequality_row[i]) t = std::max(0.0, t);
+        model_cost += t * t;
+      }
+      expected = current.cost - 0.5 * model_cost;
+    }
+
     add_step(dz);
-    const bool evaluated = predicted > 0.0 && project() && Evaluate(problem, eval, &trial);
-    const double ratio = evaluated ? (current.cost - trial.cost) / predicted : -1.0;
+    const bool evaluated = predicted > 0.0 && expected > 0.0 && project() && evaluate(&trial);
+    const double ratio = evaluated ? (current.cost - trial.cost) / expected : -1.0;
     if (evaluated && ratio > kMinRelativeDecrease) {
       ++summary.successful_steps;
+      plain_step = false;
       const double change = current.cost - trial.cost;
       std::swap(current, trial);
+      if (piecewise) {
+        std::fill(in_model.begin(), in_model.end(), 0);
+        mask(&current);
+      }
       saved = Snapshot(*problem);
       summary.final_cost = current.cost;
       mu = std::max(kMinMu, mu * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3)));
@@ -310,6 +426,19 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       form_model();
     } else {
       Restore(*problem, saved);
+      if (piecewise && !(expected > 0.0) && predicted > 0.0 &&
+          std::count(in_model.begin(), in_model.end(), 1) > 0) {
+        // The working set, kept from earlier steps, pulls this one towards bounds it no longer
+        // crosses: the same mu again, without it.
+        ++summary.unsuccessful_steps;
+        std::fill(in_model.begin(), in_model.end(), 0);
+        mask(&current);
+        fill_model();
+        rhs.head(n) = -g;
+        plain_step = true;
+        continue;
+      }
+      plain_step = false;
       if (!increase_damping()) {
         // Ceres reports its minimum trust region radius as convergence: no step decreases F.
         summary.converged = true;

@@ -21,7 +21,21 @@
 //      recursions): the trial point satisfies c = 0 again (a second-order correction, Nocedal
 //      & Wright section 15.5);
 //   3. accepts the trial point if the actual decrease of F is at least 1e-3 of the decrease the
-//      model predicts, and updates mu by Nielsen's rule, as Ceres does.
+//      model predicts, and updates mu by Nielsen's rule, as Ceres does;
+//   4. with penalised inequalities r_i = sqrt(rho) max(0, a_i - g_i) (PHR), models them
+//      piecewise. Where such a row is inactive its Jacobian row is zero, so the Gauss-Newton
+//      model cannot see a step that activates it, and at large rho such steps are what LM
+//      rejects: on the pendulum at N = 101 the whole rise of F in every rejected step came
+//      from rows newly active (README, Speed). So the residuals report the linear value
+//      l_i = sqrt(rho) (a_i - g_i) and its slope everywhere (PenaltyState::inactive_slopes),
+//      and r_i = max(0, l_i) is taken here. Each inactive row that the step crosses
+//      (l_i + dl_i dz > 0) joins a working set, and the step is solved again with those rows
+//      in the model as (l_i + dl_i dz)^2, which stops the step at their bound instead of
+//      through it; at most 10 passes. The set is emptied at every accepted point, and kept
+//      while mu grows after a rejected step, unless with it the piecewise model predicts no
+//      decrease (a row far inside its bound then pulls the shorter step towards it): that
+//      step is solved again without a set. The ratio's prediction is the piecewise model,
+//      max(0, .) on every inequality row.
 // Penalising c instead (plain LM on |r|^2 + rho |c|^2) turns each step's second-order defect
 // into a rise of the merit function; at the large rho that tight defects need, the trust region
 // collapses and LM crawls (the Maratos effect), one cause of DIRTREL's stalls under Ceres' LM
@@ -52,6 +66,10 @@ struct ProjectedLmOptions {
   // define them. The number of residuals in c must equal the size of p.
   std::vector<const double*> projected_blocks;
   std::vector<ceres::ResidualBlockId> projected_residuals;
+  // The penalised inequalities' residual blocks (among the free ones), evaluated with
+  // PenaltyState::inactive_slopes, i.e. without their max(0, .), which is taken here (step 4
+  // above). Empty: every row as Ceres evaluates it, one quadratic model.
+  std::vector<ceres::ResidualBlockId> inequality_residuals;
   // Polled once per iteration; true stops the solve (the current iterate is kept).
   std::function<bool()> stop_requested;
 };
@@ -62,6 +80,7 @@ struct ProjectedLmSummary {
   std::string message;
   int successful_steps = 0;
   int unsuccessful_steps = 0;
+  int working_set_rows = 0;     // inactive inequality rows taken into the model (step 4)
   double initial_cost = 0.0;    // F after the initial projection
   double final_cost = 0.0;
   int iterations() const { return successful_steps + unsuccessful_steps; }

@@ -173,8 +173,8 @@ TEST_F(ProjectedLmTest, PiecewiseModelOfAPenalisedInequalityAvoidsRejectedSteps)
   const ProjectedLmSummary plain =
       SolveProjectedLm(&problem_, [this] { return Project(); }, options_);
   ASSERT_TRUE(plain.converged) << plain.message;
-  // The penalised minimiser's Hessian has condition ~rho: both solvers end within ~1e-9 of
-  // it along the boundary normal; 1e-7 leaves two orders for the tangent direction.
+  // The penalised minimiser's Hessian has condition ~rho: both solvers end about 1e-9 from
+  // Ceres' (measured: 1.4e-9 without the model, 0.8e-9 with it); 1e-7 leaves two orders.
   EXPECT_NEAR(y_[0], reference[0], 1e-7);
   EXPECT_NEAR(y_[1], reference[1], 1e-7);
   EXPECT_EQ(plain.working_set_rows, 0);
@@ -192,9 +192,13 @@ TEST_F(ProjectedLmTest, PiecewiseModelOfAPenalisedInequalityAvoidsRejectedSteps)
   EXPECT_GE(piecewise.working_set_rows, 1);
   // Without the piecewise model LM first steps through the boundary and is rejected (F rises
   // by up to rho (R^2 - |y|^2)^2 / 2), then shrinks its trust region until it lands near it.
-  EXPECT_LT(piecewise.unsuccessful_steps, plain.unsuccessful_steps)
+  // Measured: 42 successful / 6 rejected steps with the model, 73 / 31 without; with the
+  // piecewise prediction but no working-set re-solves (a mutation), 74 / 29. The bounds sit
+  // between the two.
+  EXPECT_LE(2 * piecewise.unsuccessful_steps, plain.unsuccessful_steps)
       << piecewise.unsuccessful_steps << " against " << plain.unsuccessful_steps;
-  EXPECT_LT(piecewise.iterations(), plain.iterations());
+  EXPECT_LT(4 * piecewise.iterations(), 3 * plain.iterations())
+      << piecewise.iterations() << " against " << plain.iterations();
   // Both stop at the same F: the returned cost takes max(0, .) (the row is active there: a
   // penalty solution sits just outside the disc).
   EXPECT_LT(kDiscRadius * kDiscRadius - y_[0] * y_[0] - y_[1] * y_[1], 0.0);

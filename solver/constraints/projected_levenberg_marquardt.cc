@@ -273,6 +273,12 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
                                     : 0.0;
     }
   };
+  // After a change of the working set: the model's rows, the matrix and the gradient again.
+  auto refill_model = [&] {
+    mask(&current);
+    fill_model();
+    rhs.head(n) = -g;
+  };
   auto form_model = [&] {
     fill_model();
     // The linearised constraint is C dz = 0, not -c: the projection defines p, and whatever c
@@ -357,9 +363,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       }
       if (added == 0) break;
       summary.working_set_rows += added;
-      mask(&current);
-      fill_model();
-      rhs.head(n) = -g;
+      refill_model();
       factored = compute_step();
     }
     if (!factored || !dz.allFinite()) {
@@ -432,9 +436,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
         // crosses: the same mu again, without it.
         ++summary.unsuccessful_steps;
         std::fill(in_model.begin(), in_model.end(), 0);
-        mask(&current);
-        fill_model();
-        rhs.head(n) = -g;
+        refill_model();
         plain_step = true;
         continue;
       }

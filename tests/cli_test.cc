@@ -164,6 +164,8 @@ TEST(Cli, FeasibleButNotConvergedDirtrelSuggestsRefinement) {
   EXPECT_NE(r.output.find("Feasible but not optimal"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("as\n  --initial_guess (mesh refinement)"), std::string::npos)
       << r.output;
+  // The default inner solver (auto) is not the projected LM, which is suggested first.
+  EXPECT_NE(r.output.find("Try\n  --inner_solver=projected"), std::string::npos) << r.output;
 }
 
 // --robust_rule overrides the problem file's robust.rule (paper); solution.json records it.

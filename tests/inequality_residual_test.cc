@@ -168,7 +168,9 @@ TEST(InequalityResidualPenalty, InactiveSlopesReportTheLinearValueEverywhere) {
   EXPECT_NEAR(jac[0][5], 0.6, 1e-14);
   for (int i : {0, 2}) {
     EXPECT_EQ(r[size_t(i)], plain[size_t(i)]) << "active row " << i;
-    for (int j = 0; j < 3; ++j) EXPECT_EQ(jac[0][size_t(3 * i + j)], plain_jac[0][size_t(3 * i + j)]);
+    for (size_t j = size_t(3 * i); j < size_t(3 * i + 3); ++j) {
+      EXPECT_EQ(jac[0][j], plain_jac[0][j]) << "active row " << i;
+    }
   }
   // And its Jacobian is the linear residual's everywhere (no kink left to avoid).
   const auto check = testing::CheckJacobians(*f.cost, kPenaltyPoint);

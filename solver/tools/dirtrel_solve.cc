@@ -174,13 +174,19 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                 "  --max_iterations, or start from a better --initial_guess.\n",
                 s.max_violation, problem.solver.tolerance);
   } else if (problem.method == dirtrel::Method::kDirtrel) {
+    // The projected LM alone converged every case of the README's benchmark; auto and ceres
+    // did not.
+    const bool projected =
+        problem.solver.dirtrel_inner_solver == dirtrel::InnerSolver::kProjected;
     std::printf(
         "  Feasible but not optimal: DIRTREL can stall like this, more often at large N. Try\n"
+        "%s"
         "  solving at a smaller --knots first and passing that solution.json as\n"
         "  --initial_guess (mesh refinement)%s; README, Results.\n",
-        problem.solver.dirtrel_inner_solver == dirtrel::InnerSolver::kAuto
-            ? ""
-            : ", or --inner_solver=auto (switches inner solvers on a stall)");
+        projected ? ""
+                  : "  --inner_solver=projected (it converged every case of the README's "
+                    "benchmark), or\n",
+        projected ? ", or --inner_solver=auto (switches inner solvers on a stall)" : "");
   } else {
     std::printf("  Feasible but not optimal: raise --max_iterations, or start from a better\n"
                 "  --initial_guess.\n");

@@ -123,8 +123,8 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
       // Penalty mode: the inequalities' inactive rows carry their slopes for the LM's
       // working-set model.
       const bool working_set = state.inequality_mode == InequalityMode::kPenalty;
-      projected_options.inequality_residuals.clear();
-      if (working_set) projected_options.inequality_residuals = pp->InequalityResidualBlocks();
+      projected_options.inequality_residuals =
+          working_set ? pp->InequalityResidualBlocks() : std::vector<ceres::ResidualBlockId>();
       state.inactive_slopes = working_set;
       const ProjectedLmSummary summary =
           SolveProjectedLm(&problem, options.projection, projected_options);

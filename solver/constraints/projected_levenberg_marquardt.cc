@@ -48,13 +48,14 @@ struct Evaluation {
   std::vector<double> linear;     // r before max(0, .)
   ceres::CRSMatrix jacobian;      // J, with the inactive inequality rows outside it zeroed
   std::vector<double> slopes;     // J's values before that
-  RowMajorMap Jacobian() const {
-    return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(jacobian.values.size()),
-            jacobian.rows.data(), jacobian.cols.data(), jacobian.values.data()};
-  }
-  RowMajorMap Slopes() const {
-    return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(slopes.size()),
-            jacobian.rows.data(), jacobian.cols.data(), slopes.data()};
+  RowMajorMap Jacobian() const { return WithValues(jacobian.values); }
+  RowMajorMap Slopes() const { return WithValues(slopes); }
+
+ private:
+  // The Jacobian's sparsity pattern with `values`.
+  RowMajorMap WithValues(const std::vector<double>& values) const {
+    return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(values.size()),
+            jacobian.rows.data(), jacobian.cols.data(), values.data()};
   }
 };
 
@@ -150,11 +151,6 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
       }
     }
   };
-  auto evaluate = [&](Evaluation* e) {
-    if (!Evaluate(problem, eval, inequality_row, e)) return false;
-    mask(e);
-    return true;
-  };
   // The variable part of z, in the Jacobian's column order; 1 marks a free (damped) column.
   std::vector<int> sizes;
   std::vector<double> free_column;
@@ -196,11 +192,12 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   };
 
   Evaluation current, trial;
-  if (!project() || !evaluate(&current)) {
+  if (!project() || !Evaluate(problem, eval, inequality_row, &current)) {
     summary.failed = true;
     summary.message = "cannot evaluate the starting point";
     return summary;
   }
+  mask(&current);
   summary.initial_cost = summary.final_cost = current.cost;
   std::vector<double> saved = Snapshot(*problem);
 
@@ -266,6 +263,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   auto fill_model = [&] {
     assembly.Fill(current.jacobian, (piecewise ? current.model : current.residuals).data(), &g,
                   &jtj_diagonal);
+    rhs.head(n) = -g;
     for (Eigen::Index j = 0; j < n; ++j) {
       // In a compressed lower triangle the diagonal is each column's first entry.
       undamped_diagonal[j] = matrix.valuePtr()[matrix.outerIndexPtr()[j]];
@@ -277,7 +275,6 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   auto refill_model = [&] {
     mask(&current);
     fill_model();
-    rhs.head(n) = -g;
   };
   auto form_model = [&] {
     fill_model();
@@ -286,7 +283,6 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     // digits) is not something a step can remove. With -c, dp = -C_p^-1 c survives as dy -> 0
     // and the model predicts a decrease J_p'r . dp that the projection never delivers, so at
     // large penalties every small step is rejected.
-    rhs.head(n) = -g;
     rhs.tail(m).setZero();
     {
       std::vector<Eigen::Triplet<double>> cy, cp;
@@ -407,17 +403,17 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     }
 
     add_step(dz);
-    const bool evaluated = predicted > 0.0 && expected > 0.0 && project() && evaluate(&trial);
+    // The trial point is masked only if it is accepted, with a new (empty) working set.
+    const bool evaluated = predicted > 0.0 && expected > 0.0 && project() &&
+                           Evaluate(problem, eval, inequality_row, &trial);
     const double ratio = evaluated ? (current.cost - trial.cost) / expected : -1.0;
     if (evaluated && ratio > kMinRelativeDecrease) {
       ++summary.successful_steps;
       plain_step = false;
       const double change = current.cost - trial.cost;
       std::swap(current, trial);
-      if (piecewise) {
-        std::fill(in_model.begin(), in_model.end(), 0);
-        mask(&current);
-      }
+      std::fill(in_model.begin(), in_model.end(), 0);
+      mask(&current);
       saved = Snapshot(*problem);
       summary.final_cost = current.cost;
       mu = std::max(kMinMu, mu * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3)));

@@ -5,11 +5,12 @@ README's table. DIRTREL runs three times, with each inner solver (--inner_solver
 default; ceres; projected). An auto run that switched solvers lists its runs, e.g.
 [ceres, projected]. Then the same N again by mesh refinement: DIRTREL at each N
 warm-started (--initial_guess) from DIRTREL's solution at the previous N. Also runs
-dirtrel_benchmark for the stride table and the per-iteration split.
+dirtrel_benchmark for the stride table, the per-iteration split and the floor table (the
+flops and factorisation time of one linear solve, DIRTRAN and DIRTREL side by side).
 
 Usage: scripts/benchmark_dirtrel.py [--build build] [--knots 51,101,201,401]
                                     [--skip_table] [--skip_refinement] [--skip_micro]
-                                    [--skip_linear12]
+                                    [--skip_linear12] [--skip_floor]
 
 Both methods run in the same invocation of this script, one after the other, on the same
 machine state. DIRTREL's time is that of its own solve (solution.json's dirtrel_seconds); its
@@ -35,6 +36,8 @@ def main():
     ap.add_argument("--skip_micro", action="store_true", help="skip the dirtrel_benchmark runs")
     ap.add_argument("--skip_linear12", action="store_true",
                     help="skip the nx = 12 solves with each inner solver")
+    ap.add_argument("--skip_floor", action="store_true",
+                    help="skip the linear-algebra floor table")
     args = ap.parse_args()
     if not args.skip_table:
         solve_table(args)
@@ -44,6 +47,8 @@ def main():
         micro_benchmarks(args.build)
     if not args.skip_linear12:
         linear12_solves(args.build)
+    if not args.skip_floor:
+        floor_table(args)
 
 
 def linear12_solves(build):
@@ -88,6 +93,23 @@ def refinement_table(args):
                       f"{s['solve_seconds']:.3f} | {chain:.3f} | {s['h'] * (n - 1):.4f} | "
                       f"{s['cost']['robust_algorithm1']:.4g} |", flush=True)
                 previous = (n, out)
+
+
+def floor_table(args):
+    """dirtrel_benchmark --mode=floor: per problem and N, the flops of forming J'J and of
+    CHOLMOD's factorisation for DIRTRAN and DIRTREL on the same DIRTRAN solution, the measured
+    factorisation time, and the floor (both flops at CHOLMOD's dense rate); then the nx = 12
+    linear system at N = 61."""
+    cases = ["data/problems/%s.yaml@%s" % (p, n)
+             for p in args.problems.split(",") for n in args.knots.split(",")]
+    cases.append("data/problems/linear12.yaml@61")
+    tool = os.path.join(args.build, "bin", "dirtrel_benchmark")
+    cmd = [tool, "--mode=floor", "--cases=" + ",".join(cases)]
+    print(flush=True)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    if r.returncode != 0:
+        sys.exit("failed: " + " ".join(cmd) + "\n" + r.stderr)
+    print(r.stdout.rstrip(), flush=True)
 
 
 def micro_benchmarks(build):

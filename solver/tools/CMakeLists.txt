@@ -4,8 +4,14 @@ target_link_libraries(dirtrel_solve PRIVATE dirtrel_solver gflags)
 dirtrel_set_warnings(dirtrel_solve)
 
 # Measurements behind the README's benchmark tables (scripts/benchmark_dirtrel.py).
+# The linear-algebra floor (factorisation_cost.h), a library of its own for its test.
+add_library(dirtrel_factorisation_cost STATIC factorisation_cost.cc)
+target_include_directories(dirtrel_factorisation_cost PRIVATE ${DIRTREL_CHOLMOD_INCLUDE_DIR})
+target_link_libraries(dirtrel_factorisation_cost PUBLIC dirtrel_solver
+                      PRIVATE ${DIRTREL_CHOLMOD_LIBRARY})
+dirtrel_set_warnings(dirtrel_factorisation_cost)
 add_executable(dirtrel_benchmark dirtrel_benchmark.cc)
-target_link_libraries(dirtrel_benchmark PRIVATE dirtrel_solver gflags)
+target_link_libraries(dirtrel_benchmark PRIVATE dirtrel_factorisation_cost gflags)
 dirtrel_set_warnings(dirtrel_benchmark)
 
 # Closed-loop simulation of a solution on the true plant (sweeps, funnel samples, plots).

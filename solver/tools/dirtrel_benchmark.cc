@@ -9,6 +9,10 @@
 //       into Jacobian evaluation, residual evaluation, linear solve and the rest, with the
 //       analytic and the autodiffed lifted blocks side by side (--linear_solver compares the
 //       sparse linear algebra).
+//   dirtrel_benchmark --mode=floor --cases=data/problems/pendulum.yaml@51,data/...@101
+//       the flops of one Gauss-Newton linear solve (forming J'J, CHOLMOD's factorisation) of
+//       DIRTRAN and DIRTREL side by side on the same trajectory, their measured factorisation
+//       times, and CHOLMOD's rate on a dense matrix: the floor under an iteration's time.
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -31,9 +35,11 @@
 #include "solver/residuals/riccati_defect_residual.h"
 #include "solver/residuals/robust_state_bound_residual.h"
 #include "solver/solve.h"
+#include "solver/tools/factorisation_cost.h"
+#include "solver/transcription/transcription.h"
 #include "solver/transcription/dirtrel_transcription.h"
 
-DEFINE_string(mode, "iteration", "stride or iteration");
+DEFINE_string(mode, "iteration", "stride, iteration or floor");
 DEFINE_string(problem, "data/problems/linear12.yaml", "problem file (iteration mode)");
 DEFINE_int32(knots, 0, "override the problem's N (iteration mode)");
 DEFINE_int32(iterations, 20, "LM iterations to time (iteration mode)");
@@ -41,6 +47,10 @@ DEFINE_string(linear_solver, "cholmod",
               "iteration mode: cholmod (the solver's SPARSE_NORMAL_CHOLESKY on SuiteSparse), "
               "eigen (the same on Eigen's sparse Cholesky) or schur (SPARSE_SCHUR eliminating "
               "every other P_i)");
+DEFINE_string(cases, "data/problems/pendulum.yaml@51",
+              "floor mode: comma-separated problem@N, each measured on its DIRTRAN solution");
+DEFINE_int32(factor_repeats, 5, "floor mode: numeric factorisations timed (the fastest counts)");
+DEFINE_int32(dense_size, 1500, "floor mode: the dense matrix that CHOLMOD's rate is measured on");
 DEFINE_int32(repeats, 2000, "Evaluate() calls per measurement (stride mode)");
 
 namespace dirtrel {
@@ -163,12 +173,18 @@ IterationTiming TimeIterations(const PreparedProblem& p, const TrajectoryVariabl
   return t;
 }
 
-int IterationMode() {
-  ProblemFile file = LoadProblemFile(FLAGS_problem);
-  if (FLAGS_knots > 0) file.problem.knots = FLAGS_knots;
+// The DIRTRAN solution of `problem_file` at `knots` (> 0: overrides the problem's N).
+struct WarmStart {
+  PreparedProblem prepared;
+  Solution solution;
+  TrajectoryVariables vars;
+};
+WarmStart SolveDirtran(const std::string& problem_file, int knots) {
+  ProblemFile file = LoadProblemFile(problem_file);
+  if (knots > 0) file.problem.knots = knots;
   file.problem.method = Method::kDirtran;
   PreparedProblem p = PrepareProblem(std::move(file), RobotSearchPath(""));
-  const Solution warm = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  Solution warm = Solve(p.problem, p.robot, SolveOptions(), nullptr);
   TrajectoryVariables vars(warm.N, warm.nx, warm.nu);
   for (int i = 0; i < warm.N; ++i) {
     for (int j = 0; j < warm.nx; ++j) vars.state(i)[j] = warm.x(i, j);
@@ -177,6 +193,61 @@ int IterationMode() {
     for (int j = 0; j < warm.nu; ++j) vars.input(i)[j] = warm.u(i, j);
   }
   vars.set_h(warm.h);
+  return {std::move(p), std::move(warm), std::move(vars)};
+}
+
+// One row of the floor table; `floor_ms`: (J'J + factorisation flops) at the dense rate.
+void FloorRow(const std::string& robot, int N, const char* method, const FactorisationCost& c,
+              double dense_rate) {
+  std::printf("| %s | %d | %s | %d | %lld | %.2f | %.2f | %.0f | %.3f | %.2f | %.3f |\n",
+              robot.c_str(), N, method, c.unknowns, c.jacobian_nonzeros, 1e-6 * c.normal_flops,
+              1e-6 * c.factor_flops, c.factor_nonzeros, 1e3 * c.factor_seconds,
+              1e-9 * c.factor_flops / c.factor_seconds,
+              1e3 * (c.normal_flops + c.factor_flops) / dense_rate);
+}
+
+int FloorMode() {
+  const double dense_rate = DenseFactorisationRate(FLAGS_dense_size, FLAGS_factor_repeats);
+  std::printf("CHOLMOD's factorisation of a dense %d x %d SPD matrix: %.2f GFlop/s\n\n",
+              FLAGS_dense_size, FLAGS_dense_size, 1e-9 * dense_rate);
+  std::printf("| problem | N | method | unknowns | nnz(J) | J'J MFlop | factorisation MFlop | "
+              "nnz(L) | factorisation ms | GFlop/s | floor ms |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  const std::string cases = FLAGS_cases;
+  for (size_t at = 0; at < cases.size();) {
+    const size_t comma = std::min(cases.find(',', at), cases.size());
+    const std::string item = cases.substr(at, comma - at);
+    at = comma + 1;
+    const size_t sep = item.rfind('@');
+    if (sep == std::string::npos) {
+      throw InputError("--cases: '" + item + "' is not problem@N (e.g. data/problems/pendulum.yaml@51)");
+    }
+    WarmStart w = SolveDirtran(item.substr(0, sep), std::stoi(item.substr(sep + 1)));
+    PenalizedProblem dirtran;
+    TrajectoryVariables dirtran_vars = w.vars;
+    AddDirtranTerms(w.prepared.problem, w.prepared.robot, &dirtran_vars, &dirtran);
+    const FactorisationCost a = MeasureFactorisation(dirtran.problem(), FLAGS_factor_repeats);
+    TrajectoryVariables dirtrel_vars = w.vars;
+    auto d = MakeDirtrelProblem(w.prepared.problem, w.prepared.robot, &dirtrel_vars);
+    const FactorisationCost b = MeasureFactorisation(d->penalized->problem(), FLAGS_factor_repeats);
+    const std::string& robot = w.prepared.problem.robot;
+    FloorRow(robot, w.solution.N, "DIRTRAN", a, dense_rate);
+    FloorRow(robot, w.solution.N, "DIRTREL", b, dense_rate);
+    std::printf("| %s | %d | DIRTREL / DIRTRAN | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | | %.1f |\n",
+                robot.c_str(), w.solution.N, double(b.unknowns) / a.unknowns,
+                double(b.jacobian_nonzeros) / a.jacobian_nonzeros, b.normal_flops / a.normal_flops,
+                b.factor_flops / a.factor_flops, b.factor_nonzeros / a.factor_nonzeros,
+                b.factor_seconds / a.factor_seconds,
+                (b.normal_flops + b.factor_flops) / (a.normal_flops + a.factor_flops));
+  }
+  return 0;
+}
+
+int IterationMode() {
+  WarmStart w = SolveDirtran(FLAGS_problem, FLAGS_knots);
+  const PreparedProblem& p = w.prepared;
+  const Solution& warm = w.solution;
+  TrajectoryVariables& vars = w.vars;
   std::printf("DIRTREL, %s, N = %d (nx %d, nu %d, nw %d), linear solver %s: ms per LM iteration "
               "over %d iterations\n\n",
               FLAGS_problem.c_str(), warm.N, warm.nx, warm.nu, warm.nw,
@@ -200,12 +271,13 @@ int IterationMode() {
 }  // namespace dirtrel
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("dirtrel_benchmark --mode=stride|iteration [--problem=F --knots=N]");
+  gflags::SetUsageMessage("dirtrel_benchmark --mode=stride|iteration|floor [--problem=F --knots=N]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   try {
     if (FLAGS_mode == "stride") return dirtrel::StrideMode();
     if (FLAGS_mode == "iteration") return dirtrel::IterationMode();
-    std::fprintf(stderr, "error: --mode must be stride or iteration\n");
+    if (FLAGS_mode == "floor") return dirtrel::FloorMode();
+    std::fprintf(stderr, "error: --mode must be stride, iteration or floor\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

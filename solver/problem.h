@@ -26,11 +26,10 @@ enum class InequalityMethod { kPenalty, kBarrier };
 // DIRTREL's inner solver: `ceres` is ceres::Solve's LM with the Riccati and funnel defects
 // penalised like every other equality; `projected` is SolveProjectedLm, with P and S
 // restored by the exact recursions after every step and those defects held exactly; `auto`
-// (default) starts with `ceres` and switches to `projected` when the outer loop stalls
+// (default) starts with `ceres` and switches to the other solver when the outer loop stalls
 // (AugmentedLagrangianOptions::stall_outer_iterations), at most kAutoInnerSolverStages runs.
 enum class InnerSolver { kProjected, kCeres, kAuto };
-// ceres; projected from ceres' best iterate; projected from the start point
-constexpr int kAutoInnerSolverStages = 3;
+constexpr int kAutoInnerSolverStages = 3;     // ceres, projected, ceres
 constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before a switch
 
 const char* ToString(Integrator integrator);

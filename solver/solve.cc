@@ -79,11 +79,10 @@ bool EndsAtLeastAsWell(const DirtrelRun& a, const DirtrelRun& b, double toleranc
 }
 
 // DIRTREL with the problem's inner solver. kAuto: `ceres` first; when a run stalls
-// (AugmentedLagrangianOptions::stall_outer_iterations), a fresh `projected` run continues
-// from its best iterate; if that stalls too, a last `projected` run starts again from the
-// start point (DIRTRAN's solution or the guess), where the projected LM is not stuck in
-// Ceres' stall region. Each run has the whole outer-iteration budget. The counts and the
-// history add up over the runs; the run that ends best gives the result.
+// (AugmentedLagrangianOptions::stall_outer_iterations), a fresh run with the other inner
+// solver continues from its best iterate, at most kAutoInnerSolverStages runs, each with the
+// whole outer-iteration budget. The counts and the history add up over the runs; the run
+// that ends best gives the result.
 DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                       TrajectoryVariables* vars, AugmentedLagrangianOptions al,
                       const OuterIterationCallback& on_iteration) {
@@ -92,16 +91,14 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                           on_iteration);
   }
   DirtrelRun best;
-  const TrajectoryVariables start = *vars;
   TrajectoryVariables best_vars = *vars;
   // Over all runs: the records count on from the earlier runs' iterations and time.
   std::vector<OuterIterationRecord> history;
   std::vector<std::string> stages;
   int outer = 0, inner_iterations = 0;
   double seconds = 0.0;
+  InnerSolver inner = InnerSolver::kCeres;
   for (int stage = 1; stage <= kAutoInnerSolverStages; ++stage) {
-    const InnerSolver inner = stage == 1 ? InnerSolver::kCeres : InnerSolver::kProjected;
-    if (stage == 3) *vars = start;
     al.stall_outer_iterations = stage < kAutoInnerSolverStages ? kAutoStallOuterIterations : 0;
     const std::string tag = std::string(ToString(inner)) + ":";
     auto continued = [&, outer_before = outer, seconds_before = seconds](OuterIterationRecord rec) {
@@ -125,6 +122,7 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
       best_vars = *vars;
     }
     if (!stalled) break;
+    inner = inner == InnerSolver::kCeres ? InnerSolver::kProjected : InnerSolver::kCeres;
   }
   *vars = best_vars;
   best.result.history = std::move(history);

@@ -179,35 +179,6 @@ TEST(DirtrelEndToEnd, AutoInnerSolverSwitchesWhereCeresStalls) {
   ExpectLiftedEqualsReduced(p, s, 1e-6);
 }
 
-// `auto`'s last run: when the projected run from Ceres' stall point stalls too, the last run
-// starts the projected LM again from the start point (README, Speed: at pendulum N = 401 this
-// converges where continuing did not). With the penalty capped at its starting value, every
-// outer iteration is "at max_rho", so the first two runs stall after three iterations each.
-// The last run must then be the projected run alone from the same DIRTRAN start, iteration
-// for iteration: same code, same start, one thread, so the same numbers to the last bit.
-TEST(DirtrelEndToEnd, AutoRestartsTheProjectedSolverFromTheStart) {
-  PreparedProblem p = Prepared("pendulum.yaml", Method::kDirtrel);
-  p.problem.solver.threads = 1;
-  p.problem.solver.max_outer_iterations = 6;
-  p.problem.solver.max_rho = p.problem.solver.dirtrel_initial_rho;
-  p.problem.solver.dirtrel_inner_solver = InnerSolver::kAuto;
-  const Solution a = Solve(p.problem, p.robot, SolveOptions(), nullptr);
-  ASSERT_EQ(a.inner_solver_stages,
-            (std::vector<std::string>{"ceres", "projected", "projected"}));
-  p.problem.solver.dirtrel_inner_solver = InnerSolver::kProjected;
-  const Solution alone = Solve(p.problem, p.robot, SolveOptions(), nullptr);
-  const int n = alone.outer_iterations;
-  ASSERT_GT(n, 0);
-  ASSERT_GE(a.outer_iterations, 3 + 3 + n);
-  for (int k = 1; k <= n; ++k) {
-    const OuterIterationRecord& last = a.history[a.history.size() - size_t(k)];
-    const OuterIterationRecord& ref = alone.history[alone.history.size() - size_t(k)];
-    EXPECT_EQ(last.inner_iterations, ref.inner_iterations) << "from the end, record " << k;
-    EXPECT_DOUBLE_EQ(last.cost, ref.cost) << "from the end, record " << k;
-    EXPECT_DOUBLE_EQ(last.max_violation, ref.max_violation) << "from the end, record " << k;
-  }
-}
-
 TEST(DirtrelEndToEnd, CartPoleConvergesClearOfTheForceLimit) {
   PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);

@@ -12,7 +12,7 @@
 namespace dirtrel {
 namespace {
 
-// r = A x with a fixed A (rows x cols), so J = A and no entry of J is structurally zero.
+// r = A x with a fixed 4 x 3 A, so J = A and no entry of J is structurally zero.
 class LinearResidual : public ceres::SizedCostFunction<4, 3> {
  public:
   bool Evaluate(double const* const* x, double* r, double** jacobians) const override {

@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gflags/gflags.h>
@@ -36,8 +37,8 @@
 #include "solver/residuals/robust_state_bound_residual.h"
 #include "solver/solve.h"
 #include "solver/tools/factorisation_cost.h"
-#include "solver/transcription/transcription.h"
 #include "solver/transcription/dirtrel_transcription.h"
+#include "solver/transcription/transcription.h"
 
 DEFINE_string(mode, "iteration", "stride, iteration or floor");
 DEFINE_string(problem, "data/problems/linear12.yaml", "problem file (iteration mode)");
@@ -196,7 +197,8 @@ WarmStart SolveDirtran(const std::string& problem_file, int knots) {
   return {std::move(p), std::move(warm), std::move(vars)};
 }
 
-// One row of the floor table; `floor_ms`: (J'J + factorisation flops) at the dense rate.
+// One row of the floor table; its last column, floor ms, is (J'J + factorisation flops) at
+// `dense_rate`.
 void FloorRow(const std::string& robot, int N, const char* method, const FactorisationCost& c,
               double dense_rate) {
   std::printf("| %s | %d | %s | %d | %lld | %.2f | %.2f | %.0f | %.3f | %.2f | %.3f |\n",
@@ -206,13 +208,10 @@ void FloorRow(const std::string& robot, int N, const char* method, const Factori
               1e3 * (c.normal_flops + c.factor_flops) / dense_rate);
 }
 
-int FloorMode() {
-  const double dense_rate = DenseFactorisationRate(FLAGS_dense_size, FLAGS_factor_repeats);
-  std::printf("CHOLMOD's factorisation of a dense %d x %d SPD matrix: %.2f GFlop/s\n\n",
-              FLAGS_dense_size, FLAGS_dense_size, 1e-9 * dense_rate);
-  std::printf("| problem | N | method | unknowns | nnz(J) | J'J MFlop | factorisation MFlop | "
-              "nnz(L) | factorisation ms | GFlop/s | floor ms |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+// --cases as (problem file, N) pairs; throws InputError on an item that is not problem@N or
+// whose problem file does not load.
+std::vector<std::pair<std::string, int>> FloorCases() {
+  std::vector<std::pair<std::string, int>> out;
   const std::string cases = FLAGS_cases;
   for (size_t at = 0; at < cases.size();) {
     const size_t comma = std::min(cases.find(',', at), cases.size());
@@ -222,7 +221,31 @@ int FloorMode() {
     if (sep == std::string::npos) {
       throw InputError("--cases: '" + item + "' is not problem@N (e.g. data/problems/pendulum.yaml@51)");
     }
-    WarmStart w = SolveDirtran(item.substr(0, sep), std::stoi(item.substr(sep + 1)));
+    int knots = 0;
+    try {
+      knots = std::stoi(item.substr(sep + 1));
+    } catch (const std::exception&) {
+      knots = 0;
+    }
+    if (knots < 2) {
+      throw InputError("--cases: '" + item + "': N after '@' must be an integer >= 2");
+    }
+    LoadProblemFile(item.substr(0, sep));  // a missing or malformed file fails before any output
+    out.emplace_back(item.substr(0, sep), knots);
+  }
+  return out;
+}
+
+int FloorMode() {
+  const std::vector<std::pair<std::string, int>> cases = FloorCases();
+  const double dense_rate = DenseFactorisationRate(FLAGS_dense_size, FLAGS_factor_repeats);
+  std::printf("CHOLMOD's factorisation of a dense %d x %d SPD matrix: %.2f GFlop/s\n\n",
+              FLAGS_dense_size, FLAGS_dense_size, 1e-9 * dense_rate);
+  std::printf("| problem | N | method | unknowns | nnz(J) | J'J MFlop | factorisation MFlop | "
+              "nnz(L) | factorisation ms | GFlop/s | floor ms |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& [file, knots] : cases) {
+    WarmStart w = SolveDirtran(file, knots);
     PenalizedProblem dirtran;
     TrajectoryVariables dirtran_vars = w.vars;
     AddDirtranTerms(w.prepared.problem, w.prepared.robot, &dirtran_vars, &dirtran);

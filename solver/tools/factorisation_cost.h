@@ -2,8 +2,8 @@
 // J'J + I formed from its Jacobian, analysed by CHOLMOD with AMD (the ordering Ceres 2.1's
 // SPARSE_NORMAL_CHOLESKY asks for) and factored numerically. The flop counts are CHOLMOD's
 // own (cholmod_common::fl after the analysis) and the count of multiply-adds in J'J, so the
-// time an LM iteration's linear solve needs can be bounded below by flops / the machine's
-// dense rate (DenseFactorisationRate) independently of how well the solver is written.
+// time that a normal-equations Cholesky solve of this sparsity and ordering needs, however it
+// is written, is bounded below by flops / the BLAS's dense rate (DenseFactorisationRate).
 #ifndef DIRTREL_SOLVER_TOOLS_FACTORISATION_COST_H_
 #define DIRTREL_SOLVER_TOOLS_FACTORISATION_COST_H_
 

@@ -17,11 +17,13 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "solver/linalg/crs_view.h"
+
 namespace dirtrel {
 
 class KktSolver {
  public:
-  using Jacobian = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>>;
+  using Jacobian = CrsMap;  // [J; C] as ceres::Problem::Evaluate returns it
 
   explicit KktSolver(double delta);
   ~KktSolver();

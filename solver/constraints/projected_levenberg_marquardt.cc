@@ -16,6 +16,7 @@
 #include "solver/constraints/kkt_solver.h"
 #include "solver/constraints/parameter_order.h"
 #include "solver/constraints/parameter_snapshot.h"
+#include "solver/linalg/crs_view.h"
 
 namespace dirtrel {
 namespace {
@@ -35,8 +36,6 @@ constexpr int kMaxExtraRefinementSteps = 20;
 // Re-solves per iteration that take newly crossed inequality rows into the model (step 4).
 constexpr int kMaxWorkingSetPasses = 10;
 
-using RowMajorMap = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>>;
-
 // F, r = [r_free; c] and J = [J; C] at the current parameter values (columns: the variable
 // blocks; rows: the free residual blocks, then the projected ones). With penalised
 // inequalities (step 4), `linear` and `slopes` hold their rows before the max(0, .), and
@@ -48,15 +47,8 @@ struct Evaluation {
   std::vector<double> linear;     // r before max(0, .)
   ceres::CRSMatrix jacobian;      // J, with the inactive inequality rows outside it zeroed
   std::vector<double> slopes;     // J's values before that
-  RowMajorMap Jacobian() const { return WithValues(jacobian.values); }
-  RowMajorMap Slopes() const { return WithValues(slopes); }
-
- private:
-  // The Jacobian's sparsity pattern with `values`.
-  RowMajorMap WithValues(const std::vector<double>& values) const {
-    return {jacobian.num_rows, jacobian.num_cols, Eigen::Index(values.size()),
-            jacobian.rows.data(), jacobian.cols.data(), values.data()};
-  }
+  CrsMap Jacobian() const { return CrsView(jacobian); }
+  CrsMap Slopes() const { return CrsView(jacobian, slopes); }
 };
 
 // `inequality_row` marks the rows whose max(0, .) is taken here (empty: none).

@@ -6,9 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include <ceres/crs_matrix.h>
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
+
+#include "solver/linalg/crs_view.h"
 
 namespace dirtrel {
 namespace {
@@ -55,9 +56,7 @@ FactorisationCost MeasureFactorisation(ceres::Problem& problem, int repeats) {
     const double n = crs.rows[r + 1] - crs.rows[r];
     c.normal_flops += n * (n + 1);
   }
-  const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> J(
-      crs.num_rows, crs.num_cols, static_cast<Eigen::Index>(crs.values.size()), crs.rows.data(),
-      crs.cols.data(), crs.values.data());
+  const CrsMap J = CrsView(crs);
   Sparse identity(crs.num_cols, crs.num_cols);
   identity.setIdentity();
   const Sparse normal = Sparse(J.transpose() * J) + identity;
@@ -73,7 +72,7 @@ double DenseFactorisationRate(int n, int repeats) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n).cwiseAbs();
   Eigen::MatrixXd dense = a + a.transpose();
   dense.diagonal().array() += 2.0 * n;
-  const Sparse lower = dense.triangularView<Eigen::Lower>().toDenseMatrix().sparseView();
+  const Sparse lower = Sparse(dense.sparseView()).triangularView<Eigen::Lower>();
   const Timed t = FactorTimed(lower, repeats);
   return t.flops / t.seconds;
 }

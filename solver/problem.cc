@@ -73,6 +73,18 @@ const char* ToString(InnerSolver solver) {
   return "unknown";
 }
 
+const char* ToString(Formulation formulation) {
+  switch (formulation) {
+    case Formulation::kAuto:
+      return "auto";
+    case Formulation::kReduced:
+      return "reduced";
+    case Formulation::kLifted:
+      return "lifted";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // Finds `name` among the ToString names of `values`.
@@ -112,6 +124,11 @@ bool ParseInequalityMethod(const std::string& name, InequalityMethod* out) {
 bool ParseInnerSolver(const std::string& name, InnerSolver* out) {
   const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres,
                                InnerSolver::kAuto};
+  return ParseEnum(name, values, out);
+}
+
+bool ParseFormulation(const std::string& name, Formulation* out) {
+  const Formulation values[] = {Formulation::kAuto, Formulation::kReduced, Formulation::kLifted};
   return ParseEnum(name, values, out);
 }
 

@@ -31,18 +31,25 @@ enum class InequalityMethod { kPenalty, kBarrier };
 enum class InnerSolver { kProjected, kCeres, kAuto };
 constexpr int kAutoInnerSolverStages = 3;     // ceres, projected, ceres
 constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before a switch
+// DIRTREL's formulation: `lifted` makes P_i and S_i decision variables tied to the trajectory
+// by defect constraints; `reduced` keeps DIRTRAN's variables, with P, K and S computed by the
+// recursions and their Jacobians composed by tangent and adjoint sweeps (reduced/); `auto`
+// (default) picks one per problem (ChooseFormulation, reduced/formulation_choice.h).
+enum class Formulation { kAuto, kReduced, kLifted };
 
 const char* ToString(Integrator integrator);
 const char* ToString(Method method);
 const char* ToString(RobustRule rule);
 const char* ToString(InequalityMethod method);
 const char* ToString(InnerSolver solver);
+const char* ToString(Formulation formulation);
 // Parse a name; return false if unknown.
 bool ParseIntegrator(const std::string& name, Integrator* out);
 bool ParseMethod(const std::string& name, Method* out);
 bool ParseRobustRule(const std::string& name, RobustRule* out);
 bool ParseInequalityMethod(const std::string& name, InequalityMethod* out);
 bool ParseInnerSolver(const std::string& name, InnerSolver* out);
+bool ParseFormulation(const std::string& name, Formulation* out);
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -131,7 +138,8 @@ struct SolverSettings {
   // Jacobians of the matrix algebra on top of the Jet-derived linearisation (fast), or
   // DynamicAutoDiffCostFunction through the whole block (the reference).
   bool analytic_lifted_jacobians = true;
-  InnerSolver dirtrel_inner_solver = InnerSolver::kAuto;
+  InnerSolver dirtrel_inner_solver = InnerSolver::kAuto;  // of the lifted formulation
+  Formulation formulation = Formulation::kAuto;
 };
 
 struct Problem {

@@ -71,6 +71,9 @@ struct Solution {
   // DIRTREL: the inner solver of each augmented-Lagrangian run, in order (one entry unless
   // inner_solver is "auto" and a run stalled).
   std::vector<std::string> inner_solver_stages;
+  // DIRTREL: the formulation that ran, "reduced" or "lifted" (empty for DIRTRAN), and the
+  // one asked for ("auto", "reduced" or "lifted").
+  std::string formulation, formulation_requested;
   std::vector<OuterIterationRecord> history;
 };
 

@@ -7,8 +7,11 @@
 #include <vector>
 
 #include "solver/dynamics/linearization.h"
+#include "solver/error.h"
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
+#include "solver/reduced/formulation_choice.h"
+#include "solver/reduced/reduced_transcription.h"
 #include "solver/transcription/dirtrel_transcription.h"
 #include "solver/transcription/initial_guess.h"
 #include "solver/transcription/transcription.h"
@@ -35,7 +38,32 @@ struct DirtrelRun {
   FunnelVariables funnel;
   double nominal = 0.0, robust = 0.0;
   std::vector<std::string> stages;  // the inner solver of each augmented-Lagrangian run
+  Formulation formulation = Formulation::kLifted;
 };
+
+// DIRTREL in the reduced formulation (reduced/reduced_transcription.h) on `vars` (in place):
+// one augmented-Lagrangian run with Ceres' LM. `funnel` holds P and S by the recursions at the
+// result.
+DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
+                             TrajectoryVariables* vars, AugmentedLagrangianOptions al,
+                             const OuterIterationCallback& on_iteration) {
+  std::unique_ptr<ReducedDirtrelProblem> d = MakeReducedDirtrelProblem(problem, robot, vars);
+  // The start is feasible for the dynamics (DIRTRAN or the guess); P and S need no start.
+  al.feasibility_phase = false;
+  al.initial_rho = problem.solver.dirtrel_initial_rho;
+  DirtrelRun run;
+  run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);
+  run.nominal = d->penalized->Objective("nominal");
+  run.robust = d->penalized->Objective("robust");
+  try {
+    run.funnel = InitialFunnel(problem, *robot, *vars);
+  } catch (const InputError&) {
+    run.funnel = FunnelVariables();  // no funnel at a trajectory whose dynamics fail
+  }
+  run.stages = {ToString(InnerSolver::kCeres)};
+  run.formulation = Formulation::kReduced;
+  return run;
+}
 
 // One DIRTREL augmented-Lagrangian run with `inner` (kCeres or kProjected) on `vars` (in
 // place), lifted P and S initialised by the exact recursions.
@@ -83,9 +111,9 @@ bool EndsAtLeastAsWell(const DirtrelRun& a, const DirtrelRun& b, double toleranc
 // solver continues from its best iterate, at most kAutoInnerSolverStages runs, each with the
 // whole outer-iteration budget. The counts and the history add up over the runs; the run
 // that ends best gives the result.
-DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
-                      TrajectoryVariables* vars, AugmentedLagrangianOptions al,
-                      const OuterIterationCallback& on_iteration) {
+DirtrelRun RunLiftedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
+                             TrajectoryVariables* vars, AugmentedLagrangianOptions al,
+                             const OuterIterationCallback& on_iteration) {
   if (problem.solver.dirtrel_inner_solver != InnerSolver::kAuto) {
     return RunDirtrelWith(problem.solver.dirtrel_inner_solver, problem, robot, vars, al,
                           on_iteration);
@@ -131,6 +159,19 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
   best.result.seconds = seconds;
   best.stages = std::move(stages);
   return best;
+}
+
+// DIRTREL in the problem's formulation (auto: ChooseFormulation).
+DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
+                      TrajectoryVariables* vars, const AugmentedLagrangianOptions& al,
+                      const OuterIterationCallback& on_iteration) {
+  const Formulation formulation = problem.solver.formulation == Formulation::kAuto
+                                      ? ChooseFormulation(problem, *robot)
+                                      : problem.solver.formulation;
+  if (formulation == Formulation::kReduced) {
+    return RunReducedDirtrel(problem, robot, vars, al, on_iteration);
+  }
+  return RunLiftedDirtrel(problem, robot, vars, al, on_iteration);
 }
 
 }  // namespace
@@ -250,11 +291,13 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   if (dirtrel) {
     s.inner_solver = ToString(problem.solver.dirtrel_inner_solver);
     s.inner_solver_stages = robust_run.stages;
+    s.formulation = ToString(robust_run.formulation);
+    s.formulation_requested = ToString(problem.solver.formulation);
   }
   if (std::isfinite(s.max_defect)) {
     EvaluateFeedbackAndFunnel(problem, *robot, vars, &s);
-    if (dirtrel) {
-      // K, P, E and l_W from the lifted variables; Algorithm 1 (above) stays as the check.
+    if (dirtrel && robust_run.funnel.N() == vars.N()) {
+      // K, P, E and l_W from the lifted variables (reduced: by the recursions); Algorithm 1 (above) stays as the check.
       const LiftedFunnel lifted = EvaluateLiftedFunnel(problem, *robot, vars, robust_run.funnel);
       s.K = lifted.K;
       s.P = lifted.P;

@@ -585,7 +585,7 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
       {"tolerance", "max_outer_iterations", "max_inner_iterations", "threads", "initial_rho",
        "rho_growth", "max_rho", "inequality_method", "barrier_mu", "barrier_delta",
        "dirtrel_initial_rho", "per_block_penalty", "analytic_lifted_jacobians",
-       "dirtrel_inner_solver"},
+       "dirtrel_inner_solver", "formulation"},
       "{tolerance: 1.0e-6}");
   const auto number = [&](const char* key, double* out) {
     if (section.Has(key)) *out = reader->Number(section.Get(key), section.Field(key));
@@ -620,6 +620,11 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
     settings->dirtrel_inner_solver = ParseName<InnerSolver>(
         reader, section.Get("dirtrel_inner_solver"), section.Field("dirtrel_inner_solver"),
         &ParseInnerSolver, {"projected", "ceres", "auto"});
+  }
+  if (section.Has("formulation")) {
+    settings->formulation =
+        ParseName<Formulation>(reader, section.Get("formulation"), section.Field("formulation"),
+                               &ParseFormulation, {"auto", "reduced", "lifted"});
   }
 }
 

@@ -84,6 +84,8 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("robust_rule").String(s.robust_rule);
   w.Key("inner_solver").String(s.inner_solver);
   w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
+  w.Key("formulation").String(s.formulation);
+  w.Key("formulation_requested").String(s.formulation_requested);
 
   w.Key("history").BeginArray();
   for (const OuterIterationRecord& r : s.history) {
@@ -333,6 +335,10 @@ Solution ReadSolutionJson(const std::string& path) {
   s.robust_rule = in.String(at("robust_rule"));
   // Optional: files written before it existed are still valid initial guesses.
   if (document["inner_solver"].IsDefined()) s.inner_solver = in.String(at("inner_solver"));
+  if (document["formulation"].IsDefined()) s.formulation = in.String(at("formulation"));
+  if (document["formulation_requested"].IsDefined()) {
+    s.formulation_requested = in.String(at("formulation_requested"));
+  }
   if (document["inner_solver_stages"].IsDefined()) {
     s.inner_solver_stages = in.Strings(at("inner_solver_stages"));
   }

@@ -21,6 +21,8 @@
 //     "D", "E1", "Q", "R", "QN", "Ql", "Rl", "QNl",   matrices as arrays of rows, empty as []
 //     "robust_rule": "support",
 //     "inner_solver": "projected",          DIRTREL's inner solver ("" for DIRTRAN)
+//     "formulation": "reduced",             DIRTREL's formulation that ran ("" for DIRTRAN)
+//     "formulation_requested": "auto",      the one asked for ("" for DIRTRAN)
 //     "history": [{"iteration", "phase", "cost", "max_violation", "rho",
 //                  "inner_iterations", "step_norm", "seconds"}, ...]
 //   }

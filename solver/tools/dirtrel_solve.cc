@@ -47,6 +47,12 @@ DEFINE_string(inner_solver, "",
               "LM step, those defects held exactly) or auto (ceres, switching to the other one "
               "whenever the outer loop stalls; at most 3 runs). Default: the problem file's "
               "solver.dirtrel_inner_solver, else auto.");
+DEFINE_string(formulation, "",
+              "DIRTREL's formulation: reduced (DIRTRAN's variables; P, K and S from the "
+              "recursions, their Jacobians composed by tangent and adjoint sweeps), lifted (P "
+              "and S as decision variables with defect constraints; --inner_solver applies) or "
+              "auto (picks one by the problem's size). Default: the problem file's "
+              "solver.formulation, else auto.");
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
               "Jet-derived linearisation) or autodiff (DynamicAutoDiffCostFunction throughout).");
@@ -109,6 +115,10 @@ void ApplyFlags(dirtrel::Problem* p) {
   if (!FLAGS_inner_solver.empty() &&
       !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
     throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres or auto");
+  }
+  if (!FLAGS_formulation.empty() &&
+      !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {
+    throw InputError("--formulation=" + FLAGS_formulation + ": use auto, reduced or lifted");
   }
   if (FLAGS_tolerance < 0) throw InputError("--tolerance must be positive");
   if (FLAGS_tolerance > 0) p->solver.tolerance = FLAGS_tolerance;

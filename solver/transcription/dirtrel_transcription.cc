@@ -10,14 +10,8 @@
 #include "solver/error.h"
 #include "solver/linalg/symmetric_sqrt.h"
 #include "solver/lqr/tvlqr.h"
-#include "solver/residuals/funnel_cost_residual.h"
-#include "solver/residuals/funnel_defect_residual.h"
-#include "solver/residuals/riccati_defect_residual.h"
-#include "solver/residuals/robust_input_bound_residual.h"
-#include "solver/residuals/robust_obstacle_residual.h"
-#include "solver/residuals/robust_state_bound_residual.h"
-#include "solver/residuals/terminal_funnel_cost_residual.h"
 #include "solver/residuals/tvlqr_gain.h"
+#include "solver/transcription/lifted_terms.h"
 #include "solver/transcription/transcription.h"
 
 namespace dirtrel {
@@ -92,7 +86,6 @@ std::vector<int> AddDirtrelTerms(const Problem& problem, std::shared_ptr<const R
   std::vector<int> lifted_defects;
   const int N = vars->N(), nx = vars->nx(), c = funnel->columns();
   const int np = funnel->packed_size();
-  const RobustSpec& rs = problem.robust;
   ceres::Problem& cp = out->problem();
   for (int i = 0; i < N; ++i) {
     cp.AddParameterBlock(funnel->P(i), np);
@@ -100,72 +93,23 @@ std::vector<int> AddDirtrelTerms(const Problem& problem, std::shared_ptr<const R
   }
   cp.SetParameterBlockConstant(funnel->P(N - 1));  // P_N = Q_N
   cp.SetParameterBlockConstant(funnel->S(0));      // S_1 = [E_1^1/2, 0]
-  const Eigen::MatrixXd sqrt_D = SymmetricSqrt(rs.D);
-  const Eigen::MatrixXd sqrt_Ql = SymmetricSqrt(rs.Ql), sqrt_Rl = SymmetricSqrt(rs.Rl);
-  double* h = vars->time_step();
-  const bool input_bounds = problem.input_bounds.lower.size() > 0 && problem.input_bounds.any();
-  const bool state_bounds = problem.state_bounds.lower.size() > 0 && problem.state_bounds.any();
-  const bool analytic = problem.solver.analytic_lifted_jacobians;
-  for (int i = 0; i + 1 < N; ++i) {
-    const std::string at = ", interval " + std::to_string(i);
-    double* x = vars->state(i);
-    double* u = vars->input(i);
-    const std::vector<double*> step = {x, u, h, funnel->P(i + 1)};
-    auto with = [&](std::vector<double*> extra) {
-      std::vector<double*> blocks = step;
-      blocks.insert(blocks.end(), extra.begin(), extra.end());
-      return blocks;
-    };
-    lifted_defects.push_back(out->NumConstraintBlocks());
-    lifted_defects.push_back(out->NumConstraintBlocks() + 1);
-    if (analytic) {
-      out->AddEquality(std::make_unique<RiccatiDefectCostFunction>(cache, i, problem.lqr.Q,
-                                                                    problem.lqr.R),
-                       with({funnel->P(i)}), "Riccati defect" + at);
-      out->AddEquality(
-          std::make_unique<FunnelDefectCostFunction>(cache, i, problem.lqr.R, sqrt_D, c),
-          with({funnel->S(i), funnel->S(i + 1)}), "funnel defect" + at);
-      out->AddCost(std::make_unique<FunnelCostCostFunction>(cache, i, problem.lqr.R, sqrt_Ql,
-                                                            sqrt_Rl, c, rs.weight),
-                   with({funnel->S(i)}), "robust cost" + at, "robust");
-      if (input_bounds) {
-        out->AddInequality(std::make_unique<RobustInputBoundCostFunction>(
-                               cache, i, problem.lqr.R, problem.input_bounds, rs.rule, c),
-                           with({funnel->S(i)}), "robust input bounds" + at);
-      }
-    } else {
-      out->AddEquality(RiccatiDefectResidual(cache, i, problem.lqr.Q, problem.lqr.R),
-                       with({funnel->P(i)}), "Riccati defect" + at);
-      out->AddEquality(FunnelDefectResidual(cache, i, problem.lqr.R, sqrt_D, c),
-                       with({funnel->S(i), funnel->S(i + 1)}), "funnel defect" + at);
-      out->AddCost(FunnelCostResidual(cache, i, problem.lqr.R, sqrt_Ql, sqrt_Rl, c, rs.weight),
-                   with({funnel->S(i)}), "robust cost" + at, "robust");
-      if (input_bounds) {
-        out->AddInequality(RobustInputBoundResidual(cache, i, problem.lqr.R,
-                                                    problem.input_bounds, rs.rule, c),
-                           with({funnel->S(i)}), "robust input bounds" + at);
-      }
+  for (LiftedTerm& term : MakeLiftedTerms(problem, cache, N, c)) {
+    std::vector<double*> blocks;
+    for (const LiftedArgument& a : term.arguments) {
+      blocks.push_back(ArgumentPointer(a, vars, funnel));
     }
-  }
-  out->AddCost(TerminalFunnelCostResidual(SymmetricSqrt(rs.QNl), c, rs.weight),
-               {funnel->S(N - 1)}, "terminal robust cost", "robust");
-  for (int i = 0; i < N; ++i) {
-    if (state_bounds) {
-      out->AddInequality(RobustStateBoundResidual(problem.state_bounds, rs.rule, nx, c),
-                         {vars->state(i), funnel->S(i)},
-                         "robust state bounds, knot " + std::to_string(i));
-    }
-  }
-  for (size_t k = 0; k < problem.obstacles.size(); ++k) {
-    const CircleObstacle& o = problem.obstacles[k];
-    const int last = o.last_knot < 0 ? N - 1 : o.last_knot;
-    for (int i = o.first_knot; i <= last; ++i) {
-      out->AddInequality(RobustObstacleResidual(o, rs.rule, nx, c),
-                         {vars->state(i), funnel->S(i)},
-                         "robust obstacle " + std::to_string(k) + ", knot " + std::to_string(i),
-                         std::vector<double>(rs.rule == RobustRule::kPaper ? 2 * nx : 1,
-                                             std::max(1e-3, problem.solver.barrier_delta *
-                                                                o.radius * o.radius)));
+    switch (term.kind) {
+      case LiftedTermKind::kRiccatiDefect:
+      case LiftedTermKind::kFunnelDefect:
+        lifted_defects.push_back(out->NumConstraintBlocks());
+        out->AddEquality(std::move(term.function), blocks, term.label);
+        break;
+      case LiftedTermKind::kCost:
+        out->AddCost(std::move(term.function), blocks, term.label, "robust");
+        break;
+      case LiftedTermKind::kInequality:
+        out->AddInequality(std::move(term.function), blocks, term.label, term.delta);
+        break;
     }
   }
   return lifted_defects;

@@ -42,8 +42,10 @@ struct DirtrelRun {
 };
 
 // DIRTREL in the reduced formulation (reduced/reduced_transcription.h) on `vars` (in place):
-// one augmented-Lagrangian run with Ceres' LM. `funnel` holds P and S by the recursions at the
-// result.
+// one augmented-Lagrangian run. The inner solver is SolveProjectedLm without dependent
+// variables, i.e. Levenberg-Marquardt with the piecewise model of the penalised inequalities,
+// unless the problem asks for `ceres` (Ceres' LM, whose model cannot see inequality rows that
+// a step activates). `funnel` holds P and S by the recursions at the result.
 DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                              TrajectoryVariables* vars, AugmentedLagrangianOptions al,
                              const OuterIterationCallback& on_iteration) {
@@ -51,6 +53,12 @@ DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel>
   // The start is feasible for the dynamics (DIRTRAN or the guess); P and S need no start.
   al.feasibility_phase = false;
   al.initial_rho = problem.solver.dirtrel_initial_rho;
+  // The robust rows are dense in y, and so is J'J.
+  al.linear_solver = ceres::DENSE_NORMAL_CHOLESKY;
+  const InnerSolver inner = problem.solver.dirtrel_inner_solver == InnerSolver::kCeres
+                                ? InnerSolver::kCeres
+                                : InnerSolver::kProjected;
+  if (inner == InnerSolver::kProjected) al.projection = [] { return true; };
   DirtrelRun run;
   run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);
   run.nominal = d->penalized->Objective("nominal");
@@ -60,7 +68,7 @@ DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel>
   } catch (const InputError&) {
     run.funnel = FunnelVariables();  // no funnel at a trajectory whose dynamics fail
   }
-  run.stages = {ToString(InnerSolver::kCeres)};
+  run.stages = {ToString(inner)};
   run.formulation = Formulation::kReduced;
   return run;
 }

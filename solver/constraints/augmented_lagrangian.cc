@@ -41,7 +41,7 @@ ceres::Solver::Options InnerSolverOptions(const AugmentedLagrangianOptions& opti
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  solver_options.linear_solver_type = options.linear_solver;
   solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   solver_options.max_num_iterations = options.max_inner_iterations;
   solver_options.num_threads = options.threads;

@@ -71,6 +71,9 @@ struct AugmentedLagrangianOptions {
   std::function<bool()> projection;
   std::vector<const double*> projected_blocks;  // the parameter blocks `projection` rewrites
   std::vector<ceres::ResidualBlockId> projected_residuals;  // PenalizedProblem::SetProjected's
+  // The inner LM's linear solver: sparse for block-banded Jacobians; the reduced formulation's
+  // dense robust rows make J'J dense.
+  ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
   // Inner (LM) tolerances.
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-12;

@@ -17,7 +17,20 @@ KktAssembly::KktAssembly(int num_columns, int free_rows, int constraint_rows,
   if (!(delta > 0.0)) throw std::logic_error("KktAssembly: delta must be > 0");
   std::vector<Eigen::Triplet<double>> t;
   for (int j = 0; j < n_; ++j) t.emplace_back(j, j, 0.0);
+  // Blocks that span every column and follow each other (the reduced formulation's robust
+  // terms) become one: one Gram matrix and one scatter instead of one per block.
+  std::vector<Block> merged;
   for (Block& b : blocks) {
+    const bool spans = int(b.columns.size()) == n_;
+    if (spans && !merged.empty() && merged.back().columns == b.columns &&
+        merged.back().first_row + merged.back().rows == b.first_row &&
+        (merged.back().first_row >= free_rows) == (b.first_row >= free_rows)) {
+      merged.back().rows += b.rows;
+      continue;
+    }
+    merged.push_back(std::move(b));
+  }
+  for (Block& b : merged) {
     if (b.first_row + b.rows > free_rows + constraint_rows) {
       throw std::logic_error("KktAssembly: a block's rows end past row " +
                              std::to_string(free_rows + constraint_rows));

@@ -239,6 +239,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   bool analysed_C_p = false;
   // dz with its dependent part replaced by the linearised projection's response to dy.
   auto consistent_step = [&](const Eigen::VectorXd& dz) {
+    if (m == 0) return dz;  // no dependent variables
     Eigen::VectorXd dy(Eigen::Index(free_index.size()));
     for (size_t k = 0; k < free_index.size(); ++k) dy[Eigen::Index(k)] = dz[free_index[k]];
     const Eigen::VectorXd dp = dependent_lu.solve(-(C_y * dy));
@@ -276,7 +277,7 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
     // and the model predicts a decrease J_p'r . dp that the projection never delivers, so at
     // large penalties every small step is rejected.
     rhs.tail(m).setZero();
-    {
+    if (m > 0) {
       std::vector<Eigen::Triplet<double>> cy, cp;
       const ceres::CRSMatrix& jac = current.jacobian;
       for (int i = 0; i < int(m); ++i) {

@@ -113,6 +113,10 @@ bool ReducedFunnel::Evaluate(const double* y, bool jacobians) {
   std::vector<double*> parameters, jacobian_pointers;
   for (size_t t = 0; t < terms_.size(); ++t) {
     const LiftedTerm& term = terms_[t];
+    // Without Jacobians only the outputs are needed: the defects are zero by construction.
+    const bool defect = term.kind == LiftedTermKind::kRiccatiDefect ||
+                        term.kind == LiftedTermKind::kFunnelDefect;
+    if (defect && !jacobians) continue;
     Evaluated& e = evaluated_[t];
     parameters.clear();
     jacobian_pointers.clear();

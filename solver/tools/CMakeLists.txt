@@ -10,7 +10,7 @@ target_include_directories(dirtrel_factorisation_cost PRIVATE ${DIRTREL_CHOLMOD_
 target_link_libraries(dirtrel_factorisation_cost PUBLIC dirtrel_solver
                       PRIVATE ${DIRTREL_CHOLMOD_LIBRARY})
 dirtrel_set_warnings(dirtrel_factorisation_cost)
-add_executable(dirtrel_benchmark dirtrel_benchmark.cc)
+add_executable(dirtrel_benchmark dirtrel_benchmark.cc sweep_benchmark.cc)
 target_link_libraries(dirtrel_benchmark PRIVATE dirtrel_factorisation_cost gflags)
 dirtrel_set_warnings(dirtrel_benchmark)
 

@@ -13,6 +13,8 @@
 //       the flops of one Gauss-Newton linear solve (forming J'J, CHOLMOD's factorisation) of
 //       DIRTRAN and DIRTREL side by side on the same trajectory, their measured factorisation
 //       times, and CHOLMOD's rate on a dense matrix: the floor under an iteration's time.
+//   dirtrel_benchmark --mode=sweep
+//       the reduced formulation's sweeps against N and nx (sweep_benchmark.h).
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -37,10 +39,11 @@
 #include "solver/residuals/robust_state_bound_residual.h"
 #include "solver/solve.h"
 #include "solver/tools/factorisation_cost.h"
+#include "solver/tools/sweep_benchmark.h"
 #include "solver/transcription/dirtrel_transcription.h"
 #include "solver/transcription/transcription.h"
 
-DEFINE_string(mode, "iteration", "stride, iteration or floor");
+DEFINE_string(mode, "iteration", "stride, iteration, floor or sweep");
 DEFINE_string(problem, "data/problems/linear12.yaml", "problem file (iteration mode)");
 DEFINE_int32(knots, 0, "override the problem's N (iteration mode)");
 DEFINE_int32(iterations, 20, "LM iterations to time (iteration mode)");
@@ -300,7 +303,10 @@ int main(int argc, char** argv) {
     if (FLAGS_mode == "stride") return dirtrel::StrideMode();
     if (FLAGS_mode == "iteration") return dirtrel::IterationMode();
     if (FLAGS_mode == "floor") return dirtrel::FloorMode();
-    std::fprintf(stderr, "error: --mode must be stride, iteration or floor\n");
+    if (FLAGS_mode == "sweep") {
+      return dirtrel::SweepMode({51, 101, 201, 401, 801}, {2, 4, 8, 12, 16, 24}, 5);
+    }
+    std::fprintf(stderr, "error: --mode must be stride, iteration, floor or sweep\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

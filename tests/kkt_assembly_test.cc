@@ -50,6 +50,33 @@ TEST(KktAssemblyTest, MatchesTheSparseProductsOnABlockStructuredJacobian) {
   }
 }
 
+// Blocks over every column (the reduced formulation's robust terms) that follow each other
+// are merged into one Gram matrix, formed by a symmetric rank update; the columns in a
+// non-monotone order, a local block between them and a spanning constraint block after them.
+TEST(KktAssemblyTest, MergedBlocksOverEveryColumnMatchTheDenseProducts) {
+  const int n = 5, free_rows = 8, m = 2;
+  const std::vector<int> all = {3, 0, 4, 2, 1};
+  std::vector<KktAssembly::Block> blocks = {
+      {0, 2, all}, {2, 3, all}, {5, 1, {1, 2}}, {6, 2, all}, {8, 2, all}};
+  std::mt19937 rng(11);
+  const RandomBlockJacobian jac = MakeRandomBlockJacobian(free_rows + m, n, blocks, &rng);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  Eigen::VectorXd r(free_rows + m);
+  for (int i = 0; i < r.size(); ++i) r[i] = u(rng);
+  const double delta = 1e-3;
+  KktAssembly assembly(n, free_rows, m, blocks, delta);
+  Eigen::VectorXd g, jtj_diagonal;
+  assembly.Fill(jac.crs, r.data(), &g, &jtj_diagonal);
+  const Eigen::MatrixXd J = jac.dense.topRows(free_rows), C = jac.dense.bottomRows(m);
+  const Eigen::MatrixXd lower =
+      (J.transpose() * J + (1.0 + 1.0 / delta) * C.transpose() * C).triangularView<Eigen::Lower>();
+  // As above: sums of a few products of numbers below 2, the C'C ones times 1001.
+  EXPECT_LT((Eigen::MatrixXd(assembly.matrix()) - lower).cwiseAbs().maxCoeff(),
+            1e-13 * lower.cwiseAbs().maxCoeff());
+  EXPECT_LT((g - J.transpose() * r.head(free_rows)).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((jtj_diagonal - (J.transpose() * J).diagonal()).cwiseAbs().maxCoeff(), 1e-13);
+}
+
 TEST(KktAssemblyTest, AnEntryOutsideItsBlockIsAnError) {
   std::vector<KktAssembly::Block> blocks = {{0, 1, {0}}};
   KktAssembly assembly(2, 1, 0, blocks, 1e-3);

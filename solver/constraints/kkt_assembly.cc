@@ -88,7 +88,14 @@ void KktAssembly::Fill(const ceres::CRSMatrix& jacobian, const double* residuals
         dense_(i, a) = jacobian.values[size_t(k)];
       }
     }
-    gram_.noalias() = dense_.transpose() * dense_;
+    if (nc == n_) {
+      // A block over every column (merged above): the symmetric rank update, half the flops.
+      gram_.setZero(nc, nc);
+      gram_.selfadjointView<Eigen::Lower>().rankUpdate(dense_.transpose());
+      gram_.triangularView<Eigen::StrictlyUpper>() = gram_.transpose();
+    } else {
+      gram_.noalias() = dense_.transpose() * dense_;
+    }
     const double weight = l.constraint ? constraint_weight_ : 1.0;
     for (int a = 0; a < nc; ++a) {
       for (int c = 0; c < nc; ++c) {

@@ -30,7 +30,8 @@
 //
 // WARNING: the box [-1.5, 1.5] is in the robot's own units. A robot whose dynamics are not
 // defined everywhere there (a pole, a square root of a negative number) fails "evaluation"; make
-// Dynamics return false only where the physics really ends, or smooth it (DESIGN section 7).
+// Dynamics return false only where the physics really ends, or smooth it
+// (docs/design.md: versions).
 //
 // What it cannot check: thread safety (a plugin that writes to shared scratch space passes here
 // and fails under Ceres' threads) and physical correctness (a wrong sign in a consistent model

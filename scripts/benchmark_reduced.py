@@ -3,11 +3,13 @@
 docs/benchmarks.md's "Reduced against lifted" table: for each problem and N, DIRTRAN's solve
 time (the warm start), and DIRTREL's own solve time (solution.json's dirtrel_seconds), outer
 and inner iterations, l_W and convergence with --formulation=lifted (the default inner
-solver, auto) and --formulation=reduced, and each DIRTREL/DIRTRAN ratio. Then
-dirtrel_benchmark --mode=sweep: the reduced sweeps' times against N and nx.
+solver, auto) and --formulation=reduced, and each DIRTREL/DIRTRAN ratio. Before it,
+the time per LM iteration at nx = 12 (N = 61) and nx = 14 (N = 80, data/problems/linear14.yaml,
+the KUKA arm's size) for DIRTRAN and both formulations. Then dirtrel_benchmark --mode=sweep:
+the reduced sweeps' times against N and nx.
 
 Usage: scripts/benchmark_reduced.py [--build build] [--knots 51,101] [--problems pendulum,cartpole]
-                                    [--skip_sweep]
+                                    [--skip_iteration] [--skip_table] [--skip_sweep]
 
 The reduced formulation's linear algebra is dense in DIRTRAN's variables: its time per
 iteration grows as N^3, so the default N stops at 101 (N = 201 takes minutes per case).
@@ -34,18 +36,49 @@ def row(problem, N, runs):
         reduced["dirtrel_seconds"] / dirtran, lifted["cost"]["robust"], reduced["cost"]["robust"])
 
 
+def iteration_rows(build, tmp, cases):
+    """Time per LM iteration: DIRTRAN's (its whole solve over its inner iterations), and DIRTREL's
+    first outer iteration (10 LM iterations from the DIRTRAN warm start, set-up included) with
+    the projected inner solver in each formulation (the same step)."""
+    print("| problem | N | DIRTRAN ms/iteration | lifted ms/iteration | reduced ms/iteration | "
+          "lifted/DIRTRAN | reduced/DIRTRAN |")
+    print("|---|---|---|---|---|---|---|")
+    for problem, N in cases:
+        per = {}
+        for f in ("lifted", "reduced"):
+            s = solve(build, os.path.join(ROOT, "data", "problems", problem + ".yaml"),
+                      os.path.join(tmp, "it_%s_%d_%s" % (problem, N, f)),
+                      ["--method=dirtrel", "--knots=%d" % N, "--formulation=" + f,
+                       "--inner_solver=projected", "--max_iterations=1",
+                       "--max_inner_iterations=10"])
+            per[f] = 1e3 * s["dirtrel_seconds"] / max(1, s["inner_iterations"])
+            warm = s["warm_start"]
+            per["dirtran"] = 1e3 * warm["seconds"] / max(1, warm["inner_iterations"])
+        print("| %s | %d | %.2f | %.1f | %.1f | %.1f | %.1f |" % (
+            problem, N, per["dirtran"], per["lifted"], per["reduced"],
+            per["lifted"] / per["dirtran"], per["reduced"] / per["dirtran"]), flush=True)
+    print()
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--knots", default="51,101")
     ap.add_argument("--problems", default="pendulum,cartpole")
     ap.add_argument("--skip_sweep", action="store_true")
+    ap.add_argument("--skip_table", action="store_true")
+    ap.add_argument("--skip_iteration", action="store_true")
     args = ap.parse_args()
-    print("| problem | N | DIRTRAN s | lifted s (outer/inner) | lifted/DIRTRAN | "
-          "reduced s (outer/inner) | reduced/DIRTRAN | l_W lifted / reduced |")
-    print("|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
-        for problem in args.problems.split(","):
+        if not args.skip_iteration:
+            iteration_rows(args.build, tmp, [("linear12", 61), ("linear14", 80)])
+        if args.skip_table:
+            args.problems = ""
+        else:
+            print("| problem | N | DIRTRAN s | lifted s (outer/inner) | lifted/DIRTRAN | "
+                  "reduced s (outer/inner) | reduced/DIRTRAN | l_W lifted / reduced |")
+            print("|---|---|---|---|---|---|---|---|")
+        for problem in filter(None, args.problems.split(",")):
             for N in [int(k) for k in args.knots.split(",")]:
                 runs = {}
                 for f in ("lifted", "reduced"):

@@ -19,9 +19,9 @@ enum class Integrator { kEuler, kMidpoint, kRk4 };
 enum class Method { kDirtran, kDirtrel };
 // How robust constraints (paper eq. 30, 31) sample the funnel: `paper` applies each constraint
 // to x_i +- col(E_i^1/2) and u_i +- col((K_i E_i K_i')^1/2); `support` uses the exact support
-// function of the ellipsoid (DESIGN section 4).
+// function of the ellipsoid (docs/design.md: constraints).
 enum class RobustRule { kPaper, kSupport };
-// How inequality constraints enter the least-squares problem (DESIGN section 4).
+// How inequality constraints enter the least-squares problem (docs/design.md: constraints).
 enum class InequalityMethod { kPenalty, kBarrier };
 // DIRTREL's inner solver: `ceres` is ceres::Solve's LM with the Riccati and funnel defects
 // penalised like every other equality; `projected` is SolveProjectedLm, with P and S

@@ -238,7 +238,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     s.cost_total = r.objective;
   } else {
     if (!options.initial_guess) {
-      // Warm start: DIRTRAN in the same run (DESIGN section 3).
+      // Warm start: DIRTRAN in the same run (docs/design.md: lifting).
       const auto warm_start = std::chrono::steady_clock::now();
       auto tagged = [&](const OuterIterationRecord& rec) {
         OuterIterationRecord copy = rec;

@@ -46,3 +46,9 @@ add_test(NAME install_out_of_tree_acrobot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND})
 set_tests_properties(install_out_of_tree_acrobot PROPERTIES LABELS install TIMEOUT 300)
+
+# The repository stands alone: documentation links and cited docs/ paths exist, nothing cites
+# material outside it (scripts/check_links.py).
+add_test(NAME docs_links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_links.py
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS docs)

@@ -1,4 +1,4 @@
-// The cart-pole plugin's Coulomb friction (robots/cartpole/cartpole.cc; EXAMPLES.md 6.2): the
+// The cart-pole plugin's Coulomb friction (robots/cartpole/cartpole.cc; docs/examples.md 6.2): the
 // simulator's true plant for the mu sweep, so its sign and size must be right.
 //
 //   F = -sign(xd) mu (mc + mp) g   on the cart,   H qdd + C qd + G = B (u + w) + [F; 0]

@@ -62,7 +62,7 @@ TEST(DirtrelEndToEnd, PendulumStaysClearOfTheTorqueLimit) {
   EXPECT_GT(b.h * (b.N - 1), a.h * (a.N - 1));
 }
 
-// With Euler, the prototype of DESIGN section 8 found T = 1.99 s, l_W = 1.22 and
+// With Euler, the prototype (docs/design.md: convergence) found T = 1.99 s, l_W = 1.22 and
 // max |u_i| = 2.63 for i >= 2; this code path must land on the same optimum. Tolerances: half
 // a unit of the prototype's printed digit for T and l_W; one unit for the peak input, the
 // quantity most sensitive to where a solve stops (measured 2.62498).

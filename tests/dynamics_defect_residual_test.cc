@@ -18,7 +18,7 @@ std::shared_ptr<RobotModel> Pendulum() {
   return LoadRobotFromFile(std::string(DIRTREL_PLUGIN_DIR) + "/dirtrel_robot_pendulum.so");
 }
 
-// The pendulum of EXAMPLES.md with its default parameters, written out by hand.
+// The pendulum of docs/examples.md with its default parameters, written out by hand.
 void PendulumF(const double* x, double u, double* f) {
   const double m = 1.0, lc = 0.5, b = 0.1, g = 9.81;
   f[0] = x[1];

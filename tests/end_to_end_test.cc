@@ -41,8 +41,8 @@ TEST(EndToEnd, PendulumDirtranIsBangBang) {
   EXPECT_NEAR(s.x(s.N - 1, 1), 0.0, 1e-6);
 }
 
-// With Euler, the prototype of DESIGN section 8 found T = 1.48 s and l_W = 3.79 for the same
-// problem; a different code path (this one) must land on the same optimum.
+// With Euler, the prototype (docs/design.md: convergence) found T = 1.48 s and l_W = 3.79 for
+// the same problem; a different code path (this one) must land on the same optimum.
 TEST(EndToEnd, PendulumDirtranEulerMatchesThePrototype) {
   const Solution s = SolveFile("pendulum.yaml", Integrator::kEuler, true);
   ASSERT_TRUE(s.converged) << s.status;

@@ -1,7 +1,7 @@
 // Problem files (solver/io/problem_file.h) and their validation against the robot
 // (solver/problem_validation.h).
 //
-// The shipped files in data/problems/ must parse to exactly the values EXAMPLES.md gives and
+// The shipped files in data/problems/ must parse to exactly the values docs/examples.md gives and
 // pass validation against their real plugins. Each bad file in tests/data/problems/ has one
 // mistake, and its InputError must name the file, the line and the field. Line numbers are
 // looked up in the file by content (LineOf), so a comment added above does not break the tests,

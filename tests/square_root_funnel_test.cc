@@ -1,4 +1,4 @@
-// The square-root funnel identity of DESIGN section 2: with M_i = L_i L_i', L = [S; T],
+// The square-root funnel identity of docs/design.md: funnel: with M_i = L_i L_i', L = [S; T],
 // T = [0, D^1/2], Algorithm 1's M_{i+1} = F_i M_i F_i' is S_{i+1} = Acl_i S_i + G_i T and
 //   E_i = S_i S_i',
 //   l_W = sum_i |Q^l^1/2 S_i|_F^2 + |R^l^1/2 K_i S_i|_F^2 + |Q_N^l^1/2 S_N|_F^2.

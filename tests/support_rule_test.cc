@@ -1,4 +1,4 @@
-// The support rule of DESIGN section 4 against brute force: over the 2-D ellipsoid
+// The support rule of docs/design.md: constraints against brute force: over the 2-D ellipsoid
 // {F z : |z| <= 1} (E = F F'), max a'dx = |F' a|, which SmoothNorm (funnel_spread.h) computes up
 // to eps; and RobustStateBoundResidual's support rule for a box bound equals the sampled worst
 // case of the bound over the ellipsoid. 10^4 points z on the unit circle.

@@ -1,5 +1,5 @@
 # Cart-pole swing-up with unmodelled Coulomb friction (paper section 6.2, Fig. 5;
-# /work/shared/EXAMPLES.md). The schema is documented key by key in pendulum.yaml.
+# docs/examples.md). The schema is documented key by key in pendulum.yaml.
 #
 # Values from the paper's MATLAB code, which produced its figures. Where the paper's text says
 # otherwise, the comment gives the change.

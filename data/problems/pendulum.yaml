@@ -1,5 +1,5 @@
 # Pendulum swing-up in minimum time with an uncertain mass (paper section 6.1, Figs. 2-3;
-# /work/shared/EXAMPLES.md). This file also documents the problem-file schema: every key that
+# docs/examples.md). This file also documents the problem-file schema: every key that
 # exists is either set here or shown in a comment with its default.
 #
 # Values from the paper's MATLAB code, which produced its figures. Where the paper's text says
@@ -21,7 +21,8 @@ parameters:
 
 method: dirtran                # dirtran | dirtrel (default dirtran); the CLI can override it
 # Explicit midpoint x + h f(x + h/2 f(x, u), u). The paper's text assumes forward Euler
-# (integrator: euler); DESIGN section 8: Euler's error at h ~ 0.04 s spoils the closed loop.
+# (integrator: euler); Euler's error at h ~ 0.04 s spoils the closed loop
+# (docs/design.md: convergence).
 integrator: midpoint           # euler | midpoint | rk4 (default midpoint)
 knots: 51                      # N: knots x_0..x_50, inputs u_0..u_49 (paper: N = 51)
 

@@ -1,5 +1,5 @@
 // Cart-pole with a force on the cart and unmodelled Coulomb friction (paper section 6.2;
-// EXAMPLES.md).
+// docs/examples.md).
 //
 //   x = [x, theta, xd, thetad], theta = 0 hangs down; u = force on the cart (N);
 //   w = disturbance force on the cart (N). Manipulator form H qdd + C qd + G = B (u + w) + F:

@@ -1,4 +1,4 @@
-// Torque-limited pendulum with an uncertain mass (paper section 6.1; EXAMPLES.md).
+// Torque-limited pendulum with an uncertain mass (paper section 6.1; docs/examples.md).
 //
 //   x = [theta, thetadot], theta = 0 hangs down; u = torque (N m); w = added mass (kg).
 //   m' = m + w,   thetadd = (u - m' g lc sin(theta) - b thetadot) / (m' lc^2)

@@ -1,4 +1,5 @@
-// The augmented-Lagrangian outer loop around ceres::Solve (DESIGN sections 4 and 8).
+// The augmented-Lagrangian outer loop around ceres::Solve (docs/design.md: constraints,
+// convergence).
 //
 // Phases:
 //   1. feasibility: costs switched off (cost_scale = 0), constraints only, until the violation

@@ -1,4 +1,4 @@
-// Augmented-Lagrangian residual of an equality constraint c(z) = 0 (DESIGN section 4):
+// Augmented-Lagrangian residual of an equality constraint c(z) = 0 (docs/design.md: constraints):
 //
 //   r = sqrt(rho) c + lambda / sqrt(rho)
 //

@@ -1,4 +1,4 @@
-// The log-barrier residual of an inequality g >= 0 (DESIGN section 4):
+// The log-barrier residual of an inequality g >= 0 (docs/design.md: constraints):
 //
 //   r = sqrt(2 mu phi(t)),  t = g / delta,  phi(t) = t - 1 - ln t  for 0 < t < 1,  0 for t >= 1
 //

@@ -1,5 +1,5 @@
 // Explicit one-step maps x_{i+1} = f_h(x_i, u_i, w) with u and w held over the interval
-// (EXAMPLES.md, "Linearisation"):
+// (docs/examples.md, "Linearisation"):
 //
 //   euler      x + h f(x, u, w)
 //   midpoint   x + h f(x + h/2 f(x, u, w), u, w)

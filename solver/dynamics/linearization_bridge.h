@@ -4,7 +4,7 @@
 //   Jet<double, N>   value as above, lanes dZ/dy * (lanes of y),  y = (x_i, u_i, h)
 //
 // so the Riccati, funnel and robust blocks do plain matrix algebra on T with no nested Jets
-// and no plugin calls (DESIGN section 5).
+// and no plugin calls (docs/design.md: plugins).
 #ifndef DIRTREL_SOLVER_DYNAMICS_LINEARIZATION_BRIDGE_H_
 #define DIRTREL_SOLVER_DYNAMICS_LINEARIZATION_BRIDGE_H_
 

@@ -1,4 +1,4 @@
-// The linearisation cache of DIRTREL (DESIGN section 5).
+// The linearisation cache of DIRTREL (docs/design.md: plugins).
 //
 // The Riccati, funnel and robust-constraint blocks of interval i all need
 //   Z_i = [A_i B_i G_i] = d f_h / d(x, u, w)   at (x_i, u_i, 0, h)         (nx x nz)

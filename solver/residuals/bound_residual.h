@@ -6,7 +6,7 @@
 // Parameter block: v (n). Components with no finite bound contribute no residual. The
 // augmented Lagrangian (PHR) or the log barrier wraps it (constraints/inequality_residual.h).
 // Input bounds are not Ceres parameter bounds: with hard bounds LM stalls in infeasible local
-// minima with the inputs pinned at the limits (DESIGN section 8).
+// minima with the inputs pinned at the limits (docs/design.md: convergence).
 #ifndef DIRTREL_SOLVER_RESIDUALS_BOUND_RESIDUAL_H_
 #define DIRTREL_SOLVER_RESIDUALS_BOUND_RESIDUAL_H_
 

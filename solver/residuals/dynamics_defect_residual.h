@@ -1,4 +1,4 @@
-// Dynamics defect of one interval, in derivative form (DESIGN section 8):
+// Dynamics defect of one interval, in derivative form (docs/design.md: convergence):
 //
 //   c_i = (x_{i+1} - f_h(x_i, u_i, 0)) / h          (nx residuals)
 //

@@ -1,4 +1,4 @@
-// Robust cost of interval i (DESIGN section 2): l_W as a sum of squares,
+// Robust cost of interval i (docs/design.md: funnel): l_W as a sum of squares,
 //
 //   Tr((Q^l + K_i' R^l K_i) E_i) = |Q^l^1/2 S_i|_F^2 + |R^l^1/2 K_i S_i|_F^2,
 //   r_i = sqrt(2 w) [Q^l^1/2 S_i ; R^l^1/2 K_i S_i]        ((nx + nu) c residuals)

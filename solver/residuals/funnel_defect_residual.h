@@ -1,5 +1,5 @@
-// Funnel defect of interval i (DESIGN sections 2-3): the square-root funnel S_i (nx x c,
-// E_i = S_i S_i') propagates as one deterministic deviation trajectory per column,
+// Funnel defect of interval i (docs/design.md: funnel, lifting): the square-root funnel S_i
+// (nx x c, E_i = S_i S_i') propagates as one deterministic deviation trajectory per column,
 //
 //   c_i = S_{i+1} - Acl_i S_i - G_i T,     T = [0_{nw x r}, D^1/2]            (nx c residuals)
 //

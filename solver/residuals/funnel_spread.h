@@ -1,4 +1,5 @@
-// How far the funnel reaches, for the robust constraints (paper eq. 30, 31; DESIGN section 4).
+// How far the funnel reaches, for the robust constraints (paper eq. 30, 31; docs/design.md:
+// constraints).
 //
 // A deviation ellipsoid {F z : |z| <= 1} (F = S_i for states, F = K_i S_i for inputs, so the
 // ellipsoid matrix is F F') is probed by one of two rules:

@@ -1,4 +1,4 @@
-// Riccati defect of interval i (DESIGN section 3; paper eq. 13 with P lifted):
+// Riccati defect of interval i (docs/design.md: lifting; paper eq. 13 with P lifted):
 //
 //   c_i = pack(P_i) - pack(Q + K_i' R K_i + Acl_i' P_{i+1} Acl_i)          (nx (nx+1)/2)
 //   K_i = (R + B_i' P_{i+1} B_i)^-1 B_i' P_{i+1} A_i,   Acl_i = A_i - B_i K_i

@@ -1,4 +1,4 @@
-// Terminal robust cost (DESIGN section 2):
+// Terminal robust cost (docs/design.md: funnel):
 //
 //   Tr(Q_N^l E_N) = |Q_N^l^1/2 S_N|_F^2,   r = sqrt(2 w) Q_N^l^1/2 S_N      (nx c residuals)
 //

@@ -1,5 +1,6 @@
-// DIRTREL (paper eq. 32) as a penalised Ceres problem with lifted P and S (DESIGN sections
-// 2-4). On top of the DIRTRAN terms (transcription.h), one functor each (residuals/):
+// DIRTREL (paper eq. 32) as a penalised Ceres problem with lifted P and S (docs/design.md:
+// funnel, lifting). On top of the DIRTRAN terms (transcription.h), one functor each
+// (residuals/; the list is transcription/lifted_terms.h):
 //   per interval i   Riccati defect (x_i, u_i, h, P_{i+1}, P_i)              equality
 //                    funnel defect (x_i, u_i, h, P_{i+1}, S_i, S_{i+1})        equality
 //                    funnel cost (x_i, u_i, h, P_{i+1}, S_i)                   cost, "robust"

@@ -1,4 +1,4 @@
-// The lifted variables of DIRTREL (DESIGN section 3): the Riccati matrices P_0..P_{N-1}
+// The lifted variables of DIRTREL (docs/design.md: lifting): the Riccati matrices P_0..P_{N-1}
 // (packed symmetric) and the square-root funnel S_0..S_{N-1} (nx x c each, row-major), with
 // c = r + nw, r = rank E_1. P_{N-1} = Q_N and S_0 = [E_1^1/2, 0] are held constant.
 #ifndef DIRTREL_SOLVER_TRANSCRIPTION_FUNNEL_VARIABLES_H_

@@ -4,7 +4,8 @@
 // bounds), h = T0 / (N - 1); configurations interpolated linearly from x0 to goal and their
 // rates set to the consistent constant (q_goal - q_0) / T0 at the interior knots (the robot's
 // NumConfigurations() says which states are rates); inputs 0. Interpolating the whole state
-// (rates 0 while positions move) left the pendulum's feasibility phase stuck (DESIGN section 8).
+// (rates 0 while positions move) left the pendulum's feasibility phase stuck
+// (docs/design.md: convergence).
 // A robot with NumConfigurations() == 0 gets every state interpolated.
 //
 // GuessFromSolution: a warm start from a previous solution.json, resampled in normalised time

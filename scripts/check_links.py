@@ -56,6 +56,8 @@ def main():
                 links += 1
                 if not os.path.exists(os.path.normpath(os.path.join(os.path.dirname(path), target))):
                     problems.append("%s: broken link (%s)" % (name, target))
+        if name == "scripts/check_links.py":
+            continue  # its own patterns are not citations
         for target in re.findall(r"(?<![\w/.])(docs/[\w./-]*\w)", text):
             cited += 1
             if not os.path.exists(os.path.join(ROOT, target)):

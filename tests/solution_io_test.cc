@@ -122,6 +122,8 @@ Solution MakeSolution() {
   s.robust_rule = "support";
   s.inner_solver = "auto";
   s.inner_solver_stages = {"ceres", "projected"};
+  s.formulation = "reduced";
+  s.formulation_requested = "auto";
   for (int i = 0; i < 2; ++i) {
     OuterIterationRecord r;
     r.iteration = i;
@@ -229,6 +231,8 @@ TEST_F(SolutionIoTest, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(r.robust_rule, s.robust_rule);
   EXPECT_EQ(r.inner_solver, s.inner_solver);
   EXPECT_EQ(r.inner_solver_stages, s.inner_solver_stages);
+  EXPECT_EQ(r.formulation, s.formulation);
+  EXPECT_EQ(r.formulation_requested, s.formulation_requested);
   ASSERT_EQ(r.history.size(), s.history.size());
   for (size_t i = 0; i < s.history.size(); ++i) {
     SCOPED_TRACE("history[" + std::to_string(i) + "]");
@@ -308,6 +312,8 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "robust_rule",
                                           "inner_solver",
                                           "inner_solver_stages",
+                                          "formulation",
+                                          "formulation_requested",
                                           "history"};
   EXPECT_EQ(keys, expected);
 

@@ -74,6 +74,15 @@ install(EXPORT dirtrelTargets NAMESPACE dirtrel:: DESTINATION ${DIRTREL_CMAKE_IN
 install(DIRECTORY data/problems DESTINATION ${CMAKE_INSTALL_DATADIR}/dirtrel
         FILES_MATCHING PATTERN "*.yaml")
 
+# What a user needs to solve and simulate: the programs and every robot plugin, without the test
+# suite (scripts/solve_default.sh builds this target).
+add_custom_target(dirtrel_programs)
+add_dependencies(dirtrel_programs dirtrel_solve dirtrel_simulate dirtrel_check_plugin)
+get_property(DIRTREL_ROBOT_TARGETS GLOBAL PROPERTY DIRTREL_ROBOT_TARGETS)
+if(DIRTREL_ROBOT_TARGETS)
+  add_dependencies(dirtrel_programs ${DIRTREL_ROBOT_TARGETS})
+endif()
+
 option(DIRTREL_BUILD_TESTS "Build the test suite" ON)
 if(DIRTREL_BUILD_TESTS)
   enable_testing()

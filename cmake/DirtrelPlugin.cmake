@@ -53,6 +53,8 @@ function(dirtrel_add_robot_plugin)
   endif()
   set(target dirtrel_robot_${ARG_NAME})
   add_library(${target} MODULE ${ARG_SOURCES})
+  # Collected for the dirtrel_programs target of this source tree (harmless downstream).
+  set_property(GLOBAL APPEND PROPERTY DIRTREL_ROBOT_TARGETS ${target})
   if(TARGET dirtrel_plugin_sdk)
     target_link_libraries(${target} PRIVATE dirtrel_plugin_sdk)
   elseif(TARGET dirtrel::plugin_sdk)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """DIRTRAN against DIRTREL on the paper's pendulum and cart-pole for several N: wall time,
 outer and inner iterations, time per inner iteration, and the DIRTREL/DIRTRAN ratio, as the
-README's table. DIRTREL runs three times, with each inner solver (--inner_solver=auto, the
+docs/benchmarks.md's lifted table. DIRTREL runs three times, with each inner solver (--inner_solver=auto, the
 default; ceres; projected). An auto run that switched solvers lists its runs, e.g.
 [ceres, projected]. Then the same N again by mesh refinement: DIRTREL at each N
 warm-started (--initial_guess) from DIRTREL's solution at the previous N. Also runs

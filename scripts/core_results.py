@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Solves the paper's pendulum and cart-pole with DIRTRAN and with DIRTREL (both robust
 constraint rules with the default inner solver, and the paper rule with the projected one) and
-prints the README table.
+prints docs/results.md's first table.
 
 Usage: scripts/core_results.py [--build build] [--repeats 3]
 

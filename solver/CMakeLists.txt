@@ -1,5 +1,5 @@
 # The solver library: everything below tools/. Each folder is one stage of a solve
-# (see README: Architecture).
+# (docs/design.md: solve).
 file(GLOB DIRTREL_SOLVER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/*.cc

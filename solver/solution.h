@@ -19,7 +19,7 @@ struct OuterIterationRecord {
   int iteration = 0;
   std::string phase;          // "feasibility", "optimality" or "barrier"
   double cost = 0.0;          // objective (costs only, no penalty terms)
-  double max_violation = 0.0; // max constraint violation (scaled form, see README)
+  double max_violation = 0.0; // max constraint violation (scaled form, docs/design.md: constraints)
   double rho = 0.0;
   int inner_iterations = 0;
   double step_norm = 0.0;     // inf-norm of the change of the decision variables

@@ -102,7 +102,7 @@ TEST(DirtrelEndToEnd, LinearSystemWithTwelveStatesSolvesAndMatchesTheRecursions)
 
 // The projected inner solver (solver.dirtrel_inner_solver: projected) on the paper's pendulum:
 // the same end-to-end requirements, and the lifted funnel against the recursions. It lands on
-// the optimum that Ceres' LM finds (T = 2.1495 s, l_W = 1.877, README) by a different path,
+// the optimum that Ceres' LM finds (T = 2.1495 s, l_W = 1.877, docs/results.md) by a different path,
 // so T and l_W are checked to half a unit of the 4th digit printed there.
 TEST(DirtrelEndToEnd, ProjectedInnerSolverOnThePendulum) {
   PreparedProblem dirtran = Prepared("pendulum.yaml", Method::kDirtran);
@@ -124,8 +124,8 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverOnThePendulum) {
   ExpectLiftedEqualsReduced(p, s, 1e-6);
 }
 
-// Where Ceres' LM stalls (the cart-pole at N = 51: 40 outer iterations, not converged; README,
-// Speed), the projected inner solver converges with every defect met.
+// Where Ceres' LM stalls (the cart-pole at N = 51: 40 outer iterations, not converged;
+// docs/benchmarks.md), the projected inner solver converges with every defect met.
 // DIRTREL on the cart-pole with the projected inner solver at `knots` (0: the file's N): it
 // converges with every defect met, and the lifted P, S equal the recursions (they come from
 // the recursions after each step). max_violation covers the robust input bounds.
@@ -150,7 +150,7 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesTheCartPoleAtFiftyOneKnots) {
 // function; every step was rejected and the solve froze at an initial-state violation of
 // 4.9e-6 for 28 outer iterations. Refining further while the model predicts no decrease
 // (kMaxExtraRefinementSteps) lets it converge (to another local optimum than Ceres' LM,
-// README, Results). One thread: its path is sensitive to the last bits (README, Results).
+// docs/results.md). One thread: its path is sensitive to the last bits (docs/results.md).
 TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesThePapersCartPole) {
   ExpectProjectedConvergesOnTheCartPole(0, 1);
 }
@@ -158,7 +158,7 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverConvergesThePapersCartPole) {
 // `auto` on the same case: Ceres' LM stalls feasible (the inner solves hit their cap at
 // rho = 1e9 from outer iteration 15), the loop stops three iterations later, and the
 // projected solver converges from that iterate to the optimum the projected run finds alone
-// (l_W 392.66; README, Speed), well below the stalled iterate's 434.9.
+// (l_W 392.66; docs/benchmarks.md), well below the stalled iterate's 434.9.
 TEST(DirtrelEndToEnd, AutoInnerSolverSwitchesWhereCeresStalls) {
   PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
   p.problem.knots = 51;

@@ -31,7 +31,7 @@ double PeakInputAfterTheFirst(const Solution& s) {
 }
 
 // The paper's pendulum (N = 51, midpoint): both formulations reach the same optimum,
-// T = 2.1495 s and l_W = 1.877 (README), to 1e-4 relative: the two paths stop at different
+// T = 2.1495 s and l_W = 1.877 (docs/results.md), to 1e-4 relative: the two paths stop at different
 // points within the constraint tolerance 1e-6, which moves T and l_W by about 1e-6 relative;
 // another local optimum would differ in the third digit.
 TEST(ReducedEndToEnd, PendulumReachesTheLiftedOptimum) {

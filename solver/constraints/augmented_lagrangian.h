@@ -50,7 +50,7 @@ struct AugmentedLagrangianOptions {
   double max_rho = 1e9;
   // Grow rho only on the blocks whose violation is above the threshold (else on all). Measured
   // on the pendulum DIRTREL: converged for N = 51, 101, 201 (global: 51, 101); on the
-  // cart-pole it crawled without converging at N = 101 (global: converged). README, Benchmarks.
+  // cart-pole it crawled without converging at N = 101 (global: converged). docs/benchmarks.md.
   bool per_block_penalty = false;
   bool feasibility_phase = true;
   // Estimate the equality multipliers (PenalizedProblem::EstimateEqualityMultipliers) when

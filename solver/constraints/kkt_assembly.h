@@ -10,7 +10,7 @@
 // full row rank on columns where J'J is singular (in DIRTREL: C_p is invertible), so
 // CHOLMOD's Cholesky factors it (kkt_solver.h). (Before, Eigen's simplicial LDL' factored the
 // whole (n + m) x (n + m) system: at nx = 12 that was 2-3x slower per factorisation, measured
-// once; the whole projected solve 2.0x slower, README, Speed.)
+// once; the whole projected solve 2.0x slower, docs/benchmarks.md.)
 // Every residual block contributes a dense Gram matrix J_b' J_b on its own columns. Eigen's
 // sparse product J' * J, the triplet list and the pattern analysis were rebuilt after every
 // accepted step before; at nx = 12 that was about half of an iteration (perf).

@@ -31,7 +31,7 @@ constexpr int kRefinementSteps = 2;
 // More refinement steps, only while the model predicts no decrease for the step (impossible in
 // exact arithmetic: the step minimises the model). At rho >= 1e6 two steps can leave dy
 // dominated by rounding; on the cart-pole at N = 101 every step then predicted an increase and
-// the solve froze at a violation of 4.9e-6 (README, Speed).
+// the solve froze at a violation of 4.9e-6 (docs/benchmarks.md).
 constexpr int kMaxExtraRefinementSteps = 20;
 // Re-solves per iteration that take newly crossed inequality rows into the model (step 4).
 constexpr int kMaxWorkingSetPasses = 10;

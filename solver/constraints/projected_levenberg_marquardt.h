@@ -26,7 +26,7 @@
 //      piecewise. Where such a row is inactive its Jacobian row is zero, so the Gauss-Newton
 //      model cannot see a step that activates it, and at large rho such steps are what LM
 //      rejects: on the pendulum at N = 101 the whole rise of F in every rejected step came
-//      from rows newly active (README, Speed). So the residuals report the linear value
+//      from rows newly active (docs/benchmarks.md). So the residuals report the linear value
 //      l_i = sqrt(rho) (a_i - g_i) and its slope everywhere (PenaltyState::inactive_slopes),
 //      and r_i = max(0, l_i) is taken here. Each inactive row that the step crosses
 //      (l_i + dl_i dz > 0) joins a working set, and the step is solved again with those rows
@@ -39,7 +39,7 @@
 // Penalising c instead (plain LM on |r|^2 + rho |c|^2) turns each step's second-order defect
 // into a rise of the merit function; at the large rho that tight defects need, the trust region
 // collapses and LM crawls (the Maratos effect), one cause of DIRTREL's stalls under Ceres' LM
-// (README, Speed). This solver removes it for the lifted defects only: the robust constraints,
+// (docs/benchmarks.md). This solver removes it for the lifted defects only: the robust constraints,
 // which also depend on p, stay penalised, and where they are active at large rho the same
 // crawl remains. Penalising c with a fixed weight and damping every column also fails: where
 // another penalty outweighs the defect weight, or mu is large, the step's dp is no longer p's

@@ -5,7 +5,7 @@
 // plus ParameterBlockSizes() and NumResiduals(). Dimensions are known only at run time, so
 // every block is dynamic; kAutodiffStride is the number of derivative lanes per pass (the
 // functor runs ceil(num_parameters / stride) times per Jacobian evaluation). It was chosen by
-// measurement (`dirtrel_benchmark --mode=stride`, README "Benchmarks"): against stride 8,
+// measurement (`dirtrel_benchmark --mode=stride`, docs/benchmarks.md): against stride 8,
 // stride 16 took 0.81x on the dynamics defect (10 parameters, one pass), 0.95x on the robust
 // state bounds (48) and 0.83-0.87x on the autodiffed lifted blocks (167-173); stride 4 was
 // faster still on the large blocks (0.71-0.75x) but slower on the small ones (1.06-1.11x),

@@ -3,7 +3,7 @@ add_executable(dirtrel_solve dirtrel_solve.cc)
 target_link_libraries(dirtrel_solve PRIVATE dirtrel_solver gflags)
 dirtrel_set_warnings(dirtrel_solve)
 
-# Measurements behind the README's benchmark tables (scripts/benchmark_dirtrel.py).
+# Measurements behind the docs/benchmarks.md tables (scripts/benchmark_dirtrel.py).
 # The linear-algebra floor (factorisation_cost.h), a library of its own for its test.
 add_library(dirtrel_factorisation_cost STATIC factorisation_cost.cc)
 target_include_directories(dirtrel_factorisation_cost PRIVATE ${DIRTREL_CHOLMOD_INCLUDE_DIR})

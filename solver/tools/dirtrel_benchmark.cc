@@ -1,4 +1,4 @@
-// dirtrel_benchmark: measurements that the README's benchmark tables come from. Every ratio
+// dirtrel_benchmark: measurements that the docs/benchmarks.md tables come from. Every ratio
 // it prints is measured side by side in the same run.
 //
 //   dirtrel_benchmark --mode=stride

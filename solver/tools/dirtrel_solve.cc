@@ -173,7 +173,7 @@ int ListRobots() {
   return kExitConverged;
 }
 
-// What to try after a solve that ran out of outer iterations or stalled (README, Results,
+// What to try after a solve that ran out of outer iterations or stalled (docs/benchmarks.md,
 // "Speed").
 void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solution& s,
                            const std::string& json) {
@@ -184,18 +184,17 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                 "  --max_iterations, or start from a better --initial_guess.\n",
                 s.max_violation, problem.solver.tolerance);
   } else if (problem.method == dirtrel::Method::kDirtrel) {
-    // The projected LM alone converged every case of the README's benchmark; auto and ceres
-    // did not.
+    // The projected LM alone converged every case of docs/benchmarks.md's lifted benchmark;
+    // auto and ceres did not.
     const bool projected =
         problem.solver.dirtrel_inner_solver == dirtrel::InnerSolver::kProjected;
     std::printf(
         "  Feasible but not optimal: DIRTREL can stall like this, more often at large N. Try\n"
         "%s"
         "  solving at a smaller --knots first and passing that solution.json as\n"
-        "  --initial_guess (mesh refinement)%s; README, Results.\n",
+        "  --initial_guess (mesh refinement)%s; docs/benchmarks.md.\n",
         projected ? ""
-                  : "  --inner_solver=projected (it converged every case of the README's "
-                    "benchmark), or\n",
+                  : "  --inner_solver=projected (it converged every case of the benchmark), or\n",
         projected ? ", or --inner_solver=auto (switches inner solvers on a stall)" : "");
   } else {
     std::printf("  Feasible but not optimal: raise --max_iterations, or start from a better\n"

@@ -3,3 +3,4 @@
 dirtrel_add_robot_plugin(NAME pendulum SOURCES pendulum/pendulum.cc)
 dirtrel_add_robot_plugin(NAME cartpole SOURCES cartpole/cartpole.cc)
 dirtrel_add_robot_plugin(NAME linear SOURCES linear/linear.cc)
+dirtrel_add_robot_plugin(NAME quadrotor SOURCES quadrotor/quadrotor.cc)

@@ -10,7 +10,9 @@
 // w / m at any attitude and touches nothing else. Against an independent computation (Eigen's
 // rotation matrices, the body rates differentiated numerically): the translational and
 // Euler's equations at random states, with a plausible mistake (dropping T_d rpy_d) that the
-// same check catches. Pitch +-pi/2 (gimbal lock) is refused.
+// same check catches. Pitch +-pi/2 (gimbal lock) is refused. The plugin is loaded from
+// DIRTREL_PLUGIN_DIR, the folder that plugin_derivatives_test.cc scans, so the derivative loop
+// checks it too.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -2,6 +2,7 @@
 // parameters and file; --plugin_dir, $DIRTREL_ROBOT_PATH and --robot_path add to it; plugins that
 // do not load are skipped with a warning, and the listing still exits 0.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -39,6 +40,16 @@ std::string Block(const std::string& output, const std::string& name) {
 
 const std::string kPluginDir = DIRTREL_PLUGIN_DIR;
 const std::string kTestPluginDir = DIRTREL_TEST_PLUGIN_DIR;
+
+// The number of dirtrel_robot_*.so files in kPluginDir: a robot added to robots/ adds one.
+int ShippedRobotCount() {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kPluginDir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("dirtrel_robot_", 0) == 0 && entry.path().extension() == ".so") ++count;
+  }
+  return count;
+}
 
 TEST(ListRobots, ListsTheShippedRobotsWithDimensionsNamesParametersAndFiles) {
   const RunResult r = RunSolve("--list_robots");
@@ -116,7 +127,9 @@ TEST(ListRobots, RobotPathIsListedFirst) {
   ASSERT_NE(wrong, std::string::npos) << r.output;
   ASSERT_NE(pendulum, std::string::npos) << r.output;
   EXPECT_LT(wrong, pendulum) << r.output;
-  EXPECT_NE(r.output.find("4 robots"), std::string::npos) << r.output;
+  // The --robot_path file, then every shipped robot.
+  const std::string count = "\n" + std::to_string(1 + ShippedRobotCount()) + " robots\n";
+  EXPECT_NE(r.output.find(count), std::string::npos) << "expected the line" << count << r.output;
 }
 
 TEST(ListRobots, MissingRobotPathIsBadInput) {

@@ -24,6 +24,7 @@
 
 #include "plugins/loader.h"
 #include "solver/dynamics/integrator.h"
+#include "solver/io/problem_file.h"
 
 namespace dirtrel {
 namespace {
@@ -252,6 +253,60 @@ TEST(QuadrotorTest, RefusesGimbalLock) {
   const Eigen::Vector3d w = Eigen::Vector3d::Zero();
   Vector12d xdot;
   EXPECT_FALSE(robot->Dynamics(x.data(), u.data(), w.data(), xdot.data()));
+}
+
+// The three forest problems are one task with three methods or gust sets.
+TEST(QuadrotorTest, ForestProblemFilesDifferOnlyInMethodAndGustSet) {
+  const std::string dir = std::string(DIRTREL_SOURCE_DIR) + "/data/problems/";
+  const Problem dirtran = LoadProblemFile(dir + "quadrotor_forest.yaml").problem;
+  const Problem dirtrel1 = LoadProblemFile(dir + "quadrotor_forest_dirtrel1.yaml").problem;
+  const Problem dirtrel2 = LoadProblemFile(dir + "quadrotor_forest_dirtrel2.yaml").problem;
+  EXPECT_EQ(dirtran.method, Method::kDirtran);
+  EXPECT_EQ(dirtrel1.method, Method::kDirtrel);
+  EXPECT_EQ(dirtrel2.method, Method::kDirtrel);
+  EXPECT_EQ(dirtrel1.robust.D, Eigen::Vector3d(0.04, 0.04, 0.0025).asDiagonal().toDenseMatrix());
+  EXPECT_EQ(dirtrel2.robust.D, Eigen::Vector3d(0.16, 0.16, 0.0025).asDiagonal().toDenseMatrix());
+
+  const std::vector<std::pair<Eigen::Vector2d, double>> trees = {
+      {{0.495, 2.3}, 0.83}, {{2.2, 4.5}, 1.01}, {{-1.85, 5.2}, 1.03},
+      {{0.0, 5.8}, 0.85},   {{0.25, 7.5}, 0.91}, {{-1.35, 8.5}, 0.99}};
+  for (const Problem* p : {&dirtran, &dirtrel1, &dirtrel2}) {
+    SCOPED_TRACE(p->source);
+    EXPECT_EQ(p->robot, "quadrotor");
+    EXPECT_EQ(p->knots, 61);
+    EXPECT_TRUE(p->time.fixed());
+    EXPECT_EQ(p->time.max_duration, 3.0);
+    ASSERT_EQ(p->x0.size(), 12);
+    ASSERT_EQ(p->goal.size(), 12);
+    EXPECT_EQ(p->x0.head<3>(), Eigen::Vector3d(0.5, -1.5, 0.5));
+    EXPECT_EQ(p->goal.head<3>(), Eigen::Vector3d(0.5, 11.0, 0.5));
+    EXPECT_NEAR(p->x0[7], 12.5 / 3, 1e-15);
+    EXPECT_EQ(p->goal.tail<6>(), p->x0.tail<6>());
+    EXPECT_EQ(p->input_bounds.lower, Eigen::Vector4d::Zero());
+    EXPECT_EQ(p->input_bounds.upper, Eigen::Vector4d::Constant(10.0));
+    EXPECT_EQ(p->robust.E1, (1e-4 * Eigen::MatrixXd::Identity(12, 12)).eval());
+    Eigen::VectorXd q(12);
+    q << 10, 10, 10, 10, 10, 10, 1, 1, 1, 1, 1, 1;
+    EXPECT_EQ(p->lqr.Q, q.asDiagonal().toDenseMatrix());
+    EXPECT_EQ(p->lqr.QN, p->lqr.Q);
+    EXPECT_EQ(p->lqr.R, (0.1 * Eigen::MatrixXd::Identity(4, 4)).eval());
+    ASSERT_EQ(p->obstacles.size(), trees.size());
+    for (size_t k = 0; k < trees.size(); ++k) {
+      const CircleObstacle& o = p->obstacles[k];
+      EXPECT_EQ(Eigen::Vector2d(o.cx, o.cy), trees[k].first) << "tree " << k;
+      EXPECT_EQ(o.radius, trees[k].second) << "tree " << k;
+      EXPECT_EQ(o.ix, 0);
+      EXPECT_EQ(o.iy, 1);
+      // Every knot but the two fixed ends (the paper's knots 2..N-1).
+      EXPECT_EQ(o.first_knot, 1);
+      EXPECT_EQ(o.last_knot, 59);
+    }
+    // Everything but the method and D is the DIRTRAN file's.
+    EXPECT_EQ(p->running.Q, dirtran.running.Q);
+    EXPECT_EQ(p->running.R, dirtran.running.R);
+    EXPECT_EQ(p->parameters, dirtran.parameters);
+    EXPECT_EQ(p->integrator, dirtran.integrator);
+  }
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 #
 # Robust obstacle constraints: with method dirtrel every tree is also enforced on the funnel,
 # at x_i +- col(E_i^1/2) (rule: paper) or on the ellipsoid's exact support (rule: support).
-# Warm start from the DIRTRAN plan: --initial_guess=<its solution.json>.
+# Without --initial_guess the run first solves DIRTRAN on this file in the same run;
+# --initial_guess=<the DIRTRAN solution.json> starts from a plan solved before.
 
 robot: quadrotor
 

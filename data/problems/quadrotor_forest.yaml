@@ -11,7 +11,7 @@
 # Robot: robots/quadrotor/quadrotor.cc (12 states [x y z roll pitch yaw, their rates], four
 # rotor thrusts in N, w a world-frame force in N).
 #
-# What converges: see docs/examples.md, "Quadrotor". The paper's code first solved at N = 61
+# What converges: docs/quadrotor.md. The paper's code first solved at N = 61
 # without the trees and warm-started from that (--initial_guess=<solution.json>).
 
 robot: quadrotor

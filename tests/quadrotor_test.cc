@@ -95,8 +95,9 @@ TEST(QuadrotorTest, HoverIsAnEquilibriumAtAnyPositionAndYaw) {
     EXPECT_LT(xdot.cwiseAbs().maxCoeff(), 1e-12) << "yaw " << yaw << ": " << xdot.transpose();
   }
   // And it is not trivially zero: 1% more thrust climbs at 0.01 g.
-  const Vector12d climb = F(*robot, Vector12d::Zero(), Eigen::Vector4d::Constant(1.01 * kHoverThrust),
-                            Eigen::Vector3d::Zero());
+  const Vector12d climb =
+      F(*robot, Vector12d::Zero(), Eigen::Vector4d::Constant(1.01 * kHoverThrust),
+        Eigen::Vector3d::Zero());
   EXPECT_NEAR(climb[8], 0.01 * kG, 1e-12);
 }
 

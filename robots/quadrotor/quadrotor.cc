@@ -42,9 +42,7 @@ struct Quadrotor {
   static std::vector<std::string> InputNames() {
     return {"thrust_1", "thrust_2", "thrust_3", "thrust_4"};
   }
-  static std::vector<std::string> DisturbanceNames() {
-    return {"force_x", "force_y", "force_z"};
-  }
+  static std::vector<std::string> DisturbanceNames() { return {"force_x", "force_y", "force_z"}; }
 
   double m = 0.5;       // mass, kg
   double Ixx = 0.0023;  // moment of inertia about body x, kg m^2

@@ -9,7 +9,7 @@ target_link_libraries(dirtrel_plugin_sdk INTERFACE Eigen3::Eigen Boost::headers)
 target_compile_features(dirtrel_plugin_sdk INTERFACE cxx_std_17)
 
 # The loader (host side): Boost.DLL on Boost.Filesystem.
-add_library(dirtrel_plugins STATIC loader.cc)
+add_library(dirtrel_plugins STATIC loader.cc elf_symbol_probe.cc)
 target_include_directories(dirtrel_plugins PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -10,6 +10,8 @@
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 
+#include "plugins/elf_symbol_probe.h"
+
 namespace dirtrel {
 namespace {
 
@@ -82,6 +84,22 @@ std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path) {
   if (fs::is_directory(path, ec)) {
     throw PluginError("robot plugin '" + path +
                       "' is a directory; pass the .so file, or the directory as --plugin_dir");
+  }
+  // Read the file before dlopen runs any of its code (elf_symbol_probe.h).
+  std::string why;
+  switch (ProbeElfSymbol(path, kCreateRobotSymbol, &why)) {
+    case ElfProbe::kNotLibrary:
+      throw PluginError("robot plugin '" + path + "' is not a loadable shared library (" + why +
+                        "; not loaded). A robot plugin is a .so built with "
+                        "dirtrel_add_robot_plugin().");
+    case ElfProbe::kUndefined:
+      throw PluginError("'" + path + "' does not export '" + kCreateRobotSymbol +
+                        "' (its ELF dynamic symbol table, read without loading it), so it is not "
+                        "a dirtrel robot plugin and was not loaded. Register the robot with "
+                        "DIRTREL_REGISTER_ROBOT(Model) (dirtrel/sdk.h) or "
+                        "DIRTREL_EXPORT_ROBOT(factory) (dirtrel/plugin_exports.h).");
+    case ElfProbe::kDefined:
+      break;
   }
   auto library = std::make_shared<boost::dll::shared_library>();
   library->load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);

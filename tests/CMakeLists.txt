@@ -46,3 +46,9 @@ add_test(NAME install_out_of_tree_acrobot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND})
 set_tests_properties(install_out_of_tree_acrobot PROPERTIES LABELS install TIMEOUT 300)
+
+# The ELF probe test puts a copy of libgflags on a plugin path: a foreign library whose static
+# initialisers end a program that has gflags already.
+find_library(DIRTREL_FOREIGN_LIBRARY NAMES gflags REQUIRED)
+target_compile_definitions(elf_symbol_probe_test PRIVATE
+  DIRTREL_FOREIGN_LIBRARY="${DIRTREL_FOREIGN_LIBRARY}")

@@ -42,13 +42,13 @@ TEST(BarrierScale, InputBoundsScaleWithBarrierDelta) {
             (std::vector<double>{3.0, 3.0}));
 }
 
-// Pendulum time-step bounds: T in [1, 4] s over N - 1 = 50 intervals, h in [0.02, 0.08],
-// natural scale 0.06 / 4 = 0.015.
+// Pendulum time-step bounds, written on the duration (duration_bound_residual.h): T in
+// [1, 4] s, natural scale 3 / 4 = 0.75 s.
 TEST(BarrierScale, TimeStepBoundsScaleWithBarrierDelta) {
   const std::vector<double> d = TranscribedDeltas("pendulum.yaml", 0.5, "time step bounds");
   ASSERT_EQ(d.size(), 2u);
-  EXPECT_DOUBLE_EQ(d[0], 0.5 * 0.015);
-  EXPECT_DOUBLE_EQ(d[1], 0.5 * 0.015);
+  EXPECT_DOUBLE_EQ(d[0], 0.5 * 0.75);
+  EXPECT_DOUBLE_EQ(d[1], 0.5 * 0.75);
 }
 
 // The obstacle's scale is r^2 (g = |p - c|^2 - r^2 has units of length^2).

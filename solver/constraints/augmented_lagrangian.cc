@@ -228,8 +228,11 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
         wants_barrier ? (phase == Phase::kBarrier &&
                          state.mu <= options.barrier_mu_min * (1 + 1e-12))
                       : true;
+    // Penalty mode: no multiplier left on an inactive inequality (barriers have none).
+    const bool complementary =
+        phase == Phase::kBarrier || v.complementarity <= options.tolerance;
     if (phase != Phase::kFeasibility && vmax <= options.tolerance && inner_converged &&
-        barrier_done) {
+        barrier_done && complementary) {
       result.converged = true;
       result.status = "converged";
       best = current;

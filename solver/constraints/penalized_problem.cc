@@ -96,7 +96,8 @@ ViolationReport PenalizedProblem::Violation() const {
       report.equality = std::numeric_limits<double>::infinity();
       return report;
     }
-    for (double value : v) {
+    for (size_t row = 0; row < v.size(); ++row) {
+      const double value = v[row];
       double violation;
       if (block->kind == ConstraintKind::kEquality) {
         violation = std::abs(value);
@@ -104,6 +105,10 @@ ViolationReport PenalizedProblem::Violation() const {
       } else {
         violation = std::max(0.0, -value);
         report.inequality = std::max(report.inequality, violation);
+        const double multiplier = block->lambda[row] / block->rho;
+        if (value > 0.0 && multiplier > 0.0) {
+          report.complementarity = std::max(report.complementarity, std::min(value, multiplier));
+        }
         report.min_slack = std::min(report.min_slack, value);
       }
       if (!std::isfinite(value)) violation = std::numeric_limits<double>::infinity();

@@ -33,6 +33,11 @@ struct ViolationReport {
   double min_slack = kNoInequalities;  // min g over all inequalities
   std::string worst;        // label of the most violated block
   bool evaluation_failed = false;
+  // max over the inequality rows of min(g, lambda / rho) where g > 0: a multiplier kept on a
+  // constraint that is not active (PHR complementarity). Not part of max(): a feasible point
+  // where it is positive is no KKT point (two bounds of one variable could both carry a
+  // multiplier and hold it between them, anywhere but at the optimum).
+  double complementarity = 0.0;
   double max() const { return equality > inequality ? equality : inequality; }
   static constexpr double kNoInequalities = 1e300;
 };

@@ -12,6 +12,7 @@
 #include "solver/residuals/bound_residual.h"
 #include "solver/residuals/boundary_state_residual.h"
 #include "solver/residuals/circle_obstacle_residual.h"
+#include "solver/residuals/duration_bound_residual.h"
 #include "solver/residuals/dynamics_defect_residual.h"
 #include "solver/residuals/minimum_time_residual.h"
 #include "solver/residuals/running_cost_residual.h"
@@ -118,11 +119,13 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
   if (problem.time.fixed()) {
     cp.SetParameterBlockConstant(h);
   } else {
+    // In seconds of T, not of h (duration_bound_residual.h): as strong as the cost it bounds.
     Bounds hb;
-    hb.lower = Eigen::VectorXd::Constant(1, problem.time.min_duration / (N - 1));
-    hb.upper = Eigen::VectorXd::Constant(1, problem.time.max_duration / (N - 1));
-    out->AddInequality(BoundResidual(hb.lower, hb.upper), {h}, "time step bounds",
-                       BoundDeltas(hb, problem.solver.barrier_delta));
+    hb.lower = Eigen::VectorXd::Constant(1, problem.time.min_duration);
+    hb.upper = Eigen::VectorXd::Constant(1, problem.time.max_duration);
+    out->AddInequality(
+        DurationBoundResidual(problem.time.min_duration, problem.time.max_duration, N - 1), {h},
+        "time step bounds", BoundDeltas(hb, problem.solver.barrier_delta));
   }
 }
 

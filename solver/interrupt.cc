@@ -1,20 +1,28 @@
 #include "solver/interrupt.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <csignal>
+#include <initializer_list>
 
 namespace dirtrel {
 namespace {
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void HandleSignal(int signal) {
-  if (g_stop.load()) {
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
-    return;
+// The first SIGINT, SIGTERM or SIGHUP asks the solve to stop at its next safe point, where
+// it writes the best iterate. A later one only says that this is under way: ending the process
+// then would lose the best iterate, possibly half-way through writing it. SIGKILL still ends
+// it at once.
+extern "C" void HandleSignal(int) {
+  if (g_stop.exchange(true)) {
+    static const char kMessage[] =
+        "\ndirtrel: already stopping; the best iterate is being written (SIGKILL ends the "
+        "process without it)\n";
+    const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+    (void)ignored;
   }
-  g_stop.store(true);
 }
 
 }  // namespace
@@ -24,8 +32,11 @@ bool StopRequested() { return g_stop.load(); }
 void ClearStopRequest() { g_stop.store(false); }
 
 void InstallInterruptHandler() {
-  std::signal(SIGINT, HandleSignal);
-  std::signal(SIGTERM, HandleSignal);
+  struct sigaction action {};
+  action.sa_handler = HandleSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // a write(2) of the outputs is not cut short by the signal
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
 }
 
 }  // namespace dirtrel

@@ -1,6 +1,6 @@
-// Cooperative interruption of a running solve (Ctrl-C). A signal handler calls RequestStop();
-// the outer loop and Ceres' iteration callback poll StopRequested() and finish with the best
-// iterate so far, marked as not converged.
+// Cooperative interruption of a running solve (Ctrl-C, kill, a closed terminal). A signal
+// handler calls RequestStop(); the outer loop and Ceres' iteration callback poll
+// StopRequested() and finish with the best iterate so far, marked as not converged.
 #ifndef DIRTREL_SOLVER_INTERRUPT_H_
 #define DIRTREL_SOLVER_INTERRUPT_H_
 
@@ -9,7 +9,9 @@ namespace dirtrel {
 void RequestStop();        // async-signal-safe
 bool StopRequested();
 void ClearStopRequest();
-// Installs a SIGINT/SIGTERM handler that calls RequestStop() (a second signal kills).
+// Installs one handler for SIGINT, SIGTERM and SIGHUP alike: the first signal calls
+// RequestStop(); a later one prints that the stop is under way and is otherwise ignored, so
+// that the best iterate is still written.
 void InstallInterruptHandler();
 
 }  // namespace dirtrel

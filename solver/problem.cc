@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "solver/error.h"
+#include "solver/input_limits.h"
 #include "solver/problem_validation.h"
 
 namespace dirtrel {
@@ -228,6 +229,13 @@ class ProblemChecker {
                               : "entry (" + std::to_string(i) + "," + std::to_string(j) + ")") +
                    " is " + Num(m(i, j)) + "; every entry must be a finite number");
         }
+        if (std::abs(m(i, j)) > kMaxMagnitude) {
+          Fail(field,
+               (m.cols() == 1 ? "entry " + std::to_string(i)
+                              : "entry (" + std::to_string(i) + "," + std::to_string(j) + ")") +
+                   " is " + Num(m(i, j)) + "; entries are limited to magnitude " +
+                   Num(kMaxMagnitude) + " (README, \"Input limits\"): rescale the units");
+        }
       }
     }
   }
@@ -295,6 +303,10 @@ class ProblemChecker {
                         ", but a trajectory needs at least 2 knots (one interval); typical "
                         "values are 21 to 101");
     }
+    if (problem_.knots > kMaxKnots) {
+      Fail("knots", "is " + std::to_string(problem_.knots) + ", more than the limit of " +
+                        std::to_string(kMaxKnots) + " knots (README, \"Input limits\")");
+    }
     const TimeSpec& t = problem_.time;
     const bool written_fixed = lines_ != nullptr && lines_->count("time.fixed") > 0;
     const std::string min_field = written_fixed ? "time.fixed" : "time.min";
@@ -304,6 +316,10 @@ class ProblemChecker {
     }
     if (!std::isfinite(t.max_duration)) {
       Fail(max_field, "is " + Num(t.max_duration) + "; the duration bounds must be finite");
+    }
+    if (t.max_duration > kMaxMagnitude) {
+      Fail(max_field, "is " + Num(t.max_duration) + " s, more than the limit of " +
+                          Num(kMaxMagnitude) + " s (README, \"Input limits\")");
     }
     if (!(t.min_duration > 0.0)) {
       Fail(min_field, "is " + Num(t.min_duration) +
@@ -342,6 +358,13 @@ class ProblemChecker {
         Fail(field + ".upper",
              EntryName(space, i) + " is " + Num(hi) + "; an upper bound must be a number or .inf");
       }
+      for (const auto& [value, side] : {std::make_pair(lo, ".lower"), std::make_pair(hi, ".upper")}) {
+        if (std::isfinite(value) && std::abs(value) > kMaxMagnitude) {
+          Fail(field + side, EntryName(space, i) + " is " + Num(value) +
+                                 "; a finite bound is limited to magnitude " + Num(kMaxMagnitude) +
+                                 " (README, \"Input limits\"): write .inf or -.inf for no bound");
+        }
+      }
       if (lo > hi) {
         Fail(field, EntryName(space, i) + ": lower " + Num(lo) + " is greater than upper " +
                         Num(hi) + "; swap them");
@@ -368,7 +391,11 @@ class ProblemChecker {
       if (!std::isfinite(o.cx) || !std::isfinite(o.cy)) {
         Fail(field + ".center", "must be two finite numbers");
       }
-      if (!std::isfinite(o.radius) || !(o.radius > 0.0)) {
+      if (std::abs(o.cx) > kMaxMagnitude || std::abs(o.cy) > kMaxMagnitude) {
+        Fail(field + ".center", "is limited to magnitude " + Num(kMaxMagnitude) +
+                                    " per coordinate (README, \"Input limits\")");
+      }
+      if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
         Fail(field + ".radius", "is " + Num(o.radius) + "; give a positive radius");
       }
       const int last = o.last_knot == -1 ? n - 1 : o.last_knot;
@@ -426,6 +453,7 @@ class ProblemChecker {
     }
     CheckPd(robust.D, DisturbanceSpace(), "robust.D",
             "the disturbance set is w' D^-1 w <= 1, so |w_j| <= sqrt(D_jj)");
+    CheckDisturbanceConditioning(robust.D);
     if (robust.E1.size() != 0) {
       CheckPsd(robust.E1, StateSpace(), "robust.E1", "the initial deviation ellipsoid");
     }
@@ -435,6 +463,27 @@ class ProblemChecker {
     if (!std::isfinite(robust.weight) || robust.weight < 0.0) {
       Fail("robust.weight",
            "is " + Num(robust.weight) + "; the weight of the robust cost must be >= 0");
+    }
+  }
+
+  // robust.D's conditioning rule (solver/input_limits.h): every eigenvalue at least
+  // kMinDisturbanceEigenvalue, and lambda_max / lambda_min at most kMaxDisturbanceConditioning.
+  void CheckDisturbanceConditioning(const Eigen::MatrixXd& d) const {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(0.5 * (d + d.transpose()),
+                                                          Eigen::EigenvaluesOnly);
+    const double lo = solver.eigenvalues().minCoeff(), hi = solver.eigenvalues().maxCoeff();
+    if (lo < kMinDisturbanceEigenvalue) {
+      Fail("robust.D", "has the eigenvalue " + Num(lo) + ", below the floor of " +
+                           Num(kMinDisturbanceEigenvalue) +
+                           " (README, \"Input limits\"): such a disturbance is numerically "
+                           "zero; drop the robust section (method: dirtran) or rescale the "
+                           "disturbance's units");
+    }
+    if (hi / lo > kMaxDisturbanceConditioning) {
+      Fail("robust.D", "has eigenvalues from " + Num(lo) + " to " + Num(hi) + ", a ratio of " +
+                           Num(hi / lo) + " above the limit of " +
+                           Num(kMaxDisturbanceConditioning) +
+                           " (README, \"Input limits\"); rescale the disturbance channels");
     }
   }
 

@@ -51,7 +51,8 @@ struct Solution {
   double max_violation = 0.0; // max violation of every constraint, as the solver measures it
   bool converged = false;
   std::string status;         // "converged", "max_iterations", "stalled" (auto: an earlier
-                              // run that stalled ended best), "interrupted", "failed: ..."
+                              // run that stalled ended best), "infeasible", "interrupted",
+                              // "failed: ..."
   int outer_iterations = 0;
   int inner_iterations = 0;
   double solve_seconds = 0.0;  // the whole solve, including a DIRTREL's DIRTRAN warm start
@@ -72,6 +73,9 @@ struct Solution {
   // inner_solver is "auto" and a run stalled).
   std::vector<std::string> inner_solver_stages;
   std::vector<OuterIterationRecord> history;
+  // Status "infeasible": each constraint block not met at x, u, h and its violation, largest
+  // first (README, "Exit codes").
+  std::vector<std::pair<std::string, double>> unmet_constraints;
 };
 
 }  // namespace dirtrel

@@ -232,6 +232,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   s.outer_iterations = r.outer_iterations;
   s.inner_iterations = r.inner_iterations;
   s.history.insert(s.history.end(), r.history.begin(), r.history.end());
+  for (const UnmetConstraint& c : r.unmet) s.unmet_constraints.emplace_back(c.label, c.violation);
   for (const auto& p : robot->Parameters()) s.parameters.push_back({p.name, p.value});
   s.state_names = robot->StateNames();
   s.input_names = robot->InputNames();
@@ -261,6 +262,13 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
       s.E = lifted.E;
       s.cost_robust = lifted.robust_cost;
     }
+  }
+  // A converged solve whose cost is not a number (overflowing weights) is no answer.
+  const bool finite_cost = std::isfinite(s.cost_total) &&
+                           (!problem.robust.defined || std::isfinite(s.cost_robust));
+  if (s.converged && !finite_cost) {
+    s.converged = false;
+    s.status = "failed: non-finite cost";
   }
   s.solve_seconds = Seconds(start);
   return s;

@@ -47,6 +47,9 @@ add_test(NAME install_out_of_tree_acrobot
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND})
 set_tests_properties(install_out_of_tree_acrobot PROPERTIES LABELS install TIMEOUT 300)
 
+# The input-limit tests run dirtrel_simulate and dirtrel_benchmark too.
+add_dependencies(input_limits_test dirtrel_simulate dirtrel_benchmark)
+
 # The ELF probe test puts a copy of libgflags on a plugin path: a foreign library whose static
 # initialisers end a program that has gflags already.
 find_library(DIRTREL_FOREIGN_LIBRARY NAMES gflags REQUIRED)

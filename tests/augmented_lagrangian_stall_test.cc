@@ -41,6 +41,9 @@ AugmentedLagrangianOptions Quiet() {
   o.feasibility_phase = false;
   o.estimate_multipliers = false;
   o.threads = 1;
+  // The inconsistent case below is what the infeasibility exit catches first
+  // (tests/infeasibility_detector_test.cc); these tests are about the stall exit.
+  o.detect_infeasibility = false;
   return o;
 }
 

@@ -9,6 +9,7 @@
 #include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 
+#include "solver/constraints/infeasibility_detector.h"
 #include "solver/constraints/parameter_snapshot.h"
 #include "solver/constraints/projected_levenberg_marquardt.h"
 #include "solver/interrupt.h"
@@ -103,6 +104,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
 
   double last_violation = std::numeric_limits<double>::infinity();
   int stalled_iterations = 0;
+  InfeasibilityDetector infeasibility(options.tolerance, options.max_rho);
   ProjectedLmOptions projected_options;
   projected_options.function_tolerance = options.function_tolerance;
   projected_options.parameter_tolerance = options.parameter_tolerance;
@@ -194,6 +196,15 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
       result.status = "interrupted";
       break;
     }
+    if (options.detect_infeasibility && phase != Phase::kBarrier) {
+      infeasibility.Observe(static_cast<int>(phase), vmax, rho, inner_converged);
+      if (infeasibility.Infeasible()) {
+        result.status = "infeasible";
+        result.infeasible_rho_from = infeasibility.WindowStartRho();
+        result.infeasible_rho_to = infeasibility.WindowEndRho();
+        break;
+      }
+    }
 
     if (phase == Phase::kFeasibility) {
       ++feasibility_iterations;
@@ -267,6 +278,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   if (result.status.empty()) result.status = "max_iterations";
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
+  if (result.status == "infeasible") result.unmet = pp->UnmetConstraints(options.tolerance);
   result.objective = pp->Objective();
   result.seconds = elapsed();
   return result;

@@ -16,7 +16,9 @@
 // tolerance. Converged: max violation <= tolerance, the inner solve converged, and (barrier) mu
 // at its floor. Stalled (only with stall_outer_iterations > 0): that many outer iterations in a
 // row ended unconverged either feasible (the inner solve crawls along the constraints) or at
-// max_rho (the penalty can grow no more); the loop then stops with status "stalled". A
+// max_rho (the penalty can grow no more); the loop then stops with status "stalled".
+// Infeasible (infeasibility_detector.h): the inner solves converge, rho grows and the violation
+// does not fall; the loop stops with status "infeasible" and lists the unmet constraints. A
 // non-converged run (iteration budget, stall, interrupt) restores the best iterate seen: the
 // lowest violation, ties broken by the objective.
 #ifndef DIRTREL_SOLVER_CONSTRAINTS_AUGMENTED_LAGRANGIAN_H_
@@ -64,6 +66,9 @@ struct AugmentedLagrangianOptions {
   // > 0: stop with status "stalled" (above) after this many stalled outer iterations in a row,
   // so that the caller can switch inner solvers (InnerSolver::kAuto). 0: never.
   int stall_outer_iterations = 0;
+  // Stop with status "infeasible" when the violation stops falling while rho grows
+  // (infeasibility_detector.h). Off only to test the other exits on an inconsistent problem.
+  bool detect_infeasibility = true;
   bool ceres_progress = false;  // Ceres' own per-iteration lines on stdout
   // Non-empty: every inner solve is SolveProjectedLm (projected_levenberg_marquardt.h) with
   // this projection, instead of ceres::Solve. It must restore the problem's projected
@@ -79,13 +84,19 @@ struct AugmentedLagrangianOptions {
 
 struct AugmentedLagrangianResult {
   bool converged = false;
-  std::string status;  // converged | max_iterations | stalled | interrupted | failed: <reason>
+  std::string status;  // converged | max_iterations | stalled | infeasible | interrupted |
+                       // failed: <reason>
   int outer_iterations = 0;
   int inner_iterations = 0;
   double seconds = 0.0;
   double objective = 0.0;
   ViolationReport violation;
   std::vector<OuterIterationRecord> history;
+  // Status "infeasible" (infeasibility_detector.h): the constraints not met at the best
+  // iterate, largest violation first, and the penalty range over which the violation did not
+  // fall.
+  std::vector<UnmetConstraint> unmet;
+  double infeasible_rho_from = 0.0, infeasible_rho_to = 0.0;
 };
 
 // The outer loop's order of iterates: the lower violation, where every violation at or below

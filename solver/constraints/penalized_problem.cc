@@ -121,6 +121,31 @@ ViolationReport PenalizedProblem::Violation() const {
   return report;
 }
 
+std::vector<UnmetConstraint> PenalizedProblem::UnmetConstraints(double tolerance) const {
+  std::vector<UnmetConstraint> unmet;
+  std::vector<double> v;
+  for (const auto& block : constraints_) {
+    v.resize(block->size);
+    double worst = 0.0;
+    if (!block->evaluate(v.data())) {
+      worst = std::numeric_limits<double>::infinity();
+    } else {
+      for (double value : v) {
+        const double violation = !std::isfinite(value) ? std::numeric_limits<double>::infinity()
+                                 : block->kind == ConstraintKind::kEquality ? std::abs(value)
+                                                                             : -value;
+        worst = std::max(worst, violation);
+      }
+    }
+    if (worst > tolerance) unmet.push_back({block->label, worst});
+  }
+  std::stable_sort(unmet.begin(), unmet.end(), [](const UnmetConstraint& a,
+                                                  const UnmetConstraint& b) {
+    return a.violation > b.violation;
+  });
+  return unmet;
+}
+
 void PenalizedProblem::UpdateMultipliers() {
   std::vector<double> v;
   const bool barrier = state_->inequality_mode == InequalityMode::kBarrier;

@@ -42,6 +42,12 @@ struct ViolationReport {
   static constexpr double kNoInequalities = 1e300;
 };
 
+// A constraint block that is not met: its label ("obstacle 0, knot 12") and violation.
+struct UnmetConstraint {
+  std::string label;
+  double violation = 0.0;
+};
+
 namespace penalized_detail {
 template <class T>
 struct IsCostFunctionPointer : std::false_type {};
@@ -98,6 +104,9 @@ class PenalizedProblem {
   double Objective(const std::string& group = "") const;
   // Violation of every constraint at the current parameter values.
   ViolationReport Violation() const;
+  // The constraint blocks violated by more than `tolerance` (the largest violation of each
+  // block's rows, infinity where it cannot be evaluated), largest first.
+  std::vector<UnmetConstraint> UnmetConstraints(double tolerance) const;
   // lambda += rho c (equalities); lambda = max(0, lambda - rho g) (inequalities), with each
   // block's rho.
   void UpdateMultipliers();

@@ -23,6 +23,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "solver/error.h"
+#include "solver/input_limits.h"
+#include "solver/io/bounded_file.h"
 
 namespace dirtrel {
 namespace {
@@ -681,7 +683,15 @@ ProblemFile ParseProblemYaml(const std::string& text, const std::string& source_
   Reader reader(source_name, &file.lines);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // Every document, so that a second one (after '---') is an error, not silently ignored.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      throw InputError(source_name + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1)) +
+                       ": a second YAML document (after '---'); a problem file is one "
+                       "document: remove the '---' line and merge or delete what follows it");
+    }
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::ParserException& e) {
     throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg +
@@ -709,14 +719,8 @@ ProblemFile LoadProblemFile(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path + ": is a directory, not a problem file; give a .yaml file");
   }
-  std::ifstream in(path);
-  std::ostringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || in.bad()) {
-    throw InputError(path + ": cannot read the problem file (" + std::strerror(errno) +
-                     "); check its permissions");
-  }
-  return ParseProblemYaml(text.str(), path);
+  // A regular file of bounded size (no FIFO, device or /dev/zero; README, "Input limits").
+  return ParseProblemYaml(ReadBoundedFile(path, kMaxProblemFileBytes, "problem file"), path);
 }
 
 }  // namespace dirtrel

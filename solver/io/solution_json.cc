@@ -9,10 +9,14 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 #include <yaml-cpp/yaml.h>
 
 #include "solver/error.h"
+#include "solver/input_limits.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/bounded_file.h"
 #include "solver/io/json_writer.h"
 
 namespace dirtrel {
@@ -84,6 +88,16 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("robust_rule").String(s.robust_rule);
   w.Key("inner_solver").String(s.inner_solver);
   w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
+  if (!s.unmet_constraints.empty()) {  // status "infeasible"
+    w.Key("unmet_constraints").BeginArray();
+    for (const auto& [label, violation] : s.unmet_constraints) {
+      w.BeginObject(Layout::kInline);
+      w.Key("constraint").String(label);
+      w.Key("violation").Number(violation);
+      w.EndObject();
+    }
+    w.EndArray();
+  }
 
   w.Key("history").BeginArray();
   for (const OuterIterationRecord& r : s.history) {
@@ -251,12 +265,15 @@ class FieldReader {
 
 Solution ReadSolutionJson(const std::string& path) {
   YAML::Node document;
-  try {
-    document = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
+  if (::access(path.c_str(), F_OK) != 0) {
     throw InputError(path +
                      ": cannot read the file; check the path (dirtrel_solve writes it "
                      "as <output dir>/solution.json)");
+  }
+  // A regular file of bounded size: a directory, FIFO or device is an error that names it.
+  const std::string text = ReadBoundedFile(path, kMaxSolutionFileBytes, "solution file");
+  try {
+    document = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path + ": not valid JSON: " + e.what() +
                      "; the file is damaged or truncated: regenerate it by solving again");
@@ -335,6 +352,16 @@ Solution ReadSolutionJson(const std::string& path) {
   if (document["inner_solver"].IsDefined()) s.inner_solver = in.String(at("inner_solver"));
   if (document["inner_solver_stages"].IsDefined()) {
     s.inner_solver_stages = in.Strings(at("inner_solver_stages"));
+  }
+
+  if (document["unmet_constraints"].IsDefined()) {  // optional: status "infeasible"
+    const Field unmet = at("unmet_constraints");
+    in.ExpectArray(unmet, kAny, "objects");
+    for (size_t i = 0; i < unmet.node.size(); ++i) {
+      const Field item = FieldReader::At(unmet, i);
+      s.unmet_constraints.emplace_back(in.String(in.At(item, "constraint")),
+                                       in.Number(in.At(item, "violation")));
+    }
   }
 
   const Field history = at("history");

@@ -27,6 +27,7 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
+#include "solver/input_limits.h"
 #include "solver/io/problem_file.h"
 #include "solver/linalg/packed_symmetric.h"
 #include "solver/prepare_problem.h"
@@ -37,6 +38,7 @@
 #include "solver/residuals/robust_state_bound_residual.h"
 #include "solver/solve.h"
 #include "solver/tools/factorisation_cost.h"
+#include "solver/tools/tool_main.h"
 #include "solver/transcription/dirtrel_transcription.h"
 #include "solver/transcription/transcription.h"
 
@@ -266,6 +268,25 @@ int FloorMode() {
   return 0;
 }
 
+// Every count flag at least 1 (--knots at least 2 when given): a negative count printed
+// "-2 iterations" and "-1000.00 ms" instead of an error.
+void CheckCountFlags() {
+  const std::pair<const char*, int> counts[] = {{"iterations", FLAGS_iterations},
+                                                {"factor_repeats", FLAGS_factor_repeats},
+                                                {"dense_size", FLAGS_dense_size},
+                                                {"repeats", FLAGS_repeats}};
+  for (const auto& [name, value] : counts) {
+    if (value < 1) {
+      throw InputError("--" + std::string(name) + "=" + std::to_string(value) +
+                       ": give at least 1");
+    }
+  }
+  if (FlagGiven("knots") && (FLAGS_knots < 2 || FLAGS_knots > kMaxKnots)) {
+    throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
+                     std::to_string(kMaxKnots));
+  }
+}
+
 int IterationMode() {
   WarmStart w = SolveDirtran(FLAGS_problem, FLAGS_knots);
   const PreparedProblem& p = w.prepared;
@@ -295,8 +316,9 @@ int IterationMode() {
 
 int main(int argc, char** argv) {
   gflags::SetUsageMessage("dirtrel_benchmark --mode=stride|iteration|floor [--problem=F --knots=N]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  dirtrel::ParseToolFlags(&argc, &argv);
   try {
+    dirtrel::CheckCountFlags();
     if (FLAGS_mode == "stride") return dirtrel::StrideMode();
     if (FLAGS_mode == "iteration") return dirtrel::IterationMode();
     if (FLAGS_mode == "floor") return dirtrel::FloorMode();

@@ -40,6 +40,7 @@
 #include "solver/io/json_writer.h"
 #include "solver/io/parse_number.h"
 #include "solver/io/problem_file.h"
+#include "solver/io/solution_check.h"
 #include "solver/io/solution_json.h"
 #include "solver/simulation/closed_loop_output.h"
 #include "solver/simulation/closed_loop_simulator.h"
@@ -249,6 +250,7 @@ std::vector<Case> LoadCases(const Settings& settings, const Eigen::VectorXd& pro
     Case c;
     c.path = paths[k];
     c.plan = dirtrel::ReadSolutionJson(c.path);
+    dirtrel::CheckSolutionNumbers(c.plan, c.path, dirtrel::SolutionUse::kSimulation);
     c.label = labels.empty() ? c.plan.method : labels[k];
     if (c.label.empty()) c.label = "solution" + std::to_string(k);
     for (const Case& other : cases) {

@@ -4,7 +4,9 @@
 //
 // Writes DIR/solution.json, DIR/trajectory.csv and DIR/trajectory.png. Exit codes: 0 converged,
 // 2 bad input (the message says what to fix), 3 not converged (the best iterate is still
-// written, with "converged": false).
+// written, with "converged": false), 4 locally infeasible (written too; the unmet constraints
+// are listed).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,10 +18,12 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
+#include "solver/input_limits.h"
 #include "solver/interrupt.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/plot.h"
 #include "solver/io/problem_file.h"
+#include "solver/io/solution_check.h"
 #include "solver/io/solution_json.h"
 #include "solver/io/trajectory_csv.h"
 #include "solver/prepare_problem.h"
@@ -66,6 +70,7 @@ namespace {
 constexpr int kExitConverged = 0;
 using dirtrel::kExitBadInput;
 constexpr int kExitNotConverged = 3;
+constexpr int kExitInfeasible = 4;
 
 std::string Stem(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -82,8 +87,12 @@ void ApplyFlags(dirtrel::Problem* p) {
   if (!FLAGS_integrator.empty() && !dirtrel::ParseIntegrator(FLAGS_integrator, &p->integrator)) {
     throw InputError("--integrator=" + FLAGS_integrator + ": use euler, midpoint or rk4");
   }
-  if (FLAGS_knots != 0) {
-    if (FLAGS_knots < 2) throw InputError("--knots must be at least 2");
+  using dirtrel::FlagGiven;
+  if (FlagGiven("knots")) {
+    if (FLAGS_knots < 2 || FLAGS_knots > dirtrel::kMaxKnots) {
+      throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
+                       std::to_string(dirtrel::kMaxKnots));
+    }
     for (auto& o : p->obstacles) {
       // Knot ranges that ended at the last knot keep ending there.
       if (o.last_knot == p->knots - 1) o.last_knot = FLAGS_knots - 1;
@@ -93,13 +102,20 @@ void ApplyFlags(dirtrel::Problem* p) {
   if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {
     throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use paper or support");
   }
-  if (FLAGS_threads < 0) throw InputError("--threads must be positive");
-  if (FLAGS_threads > 0) p->solver.threads = FLAGS_threads;
-  if (FLAGS_max_iterations < 0 || FLAGS_max_inner_iterations < 0) {
-    throw InputError("--max_iterations and --max_inner_iterations must be positive");
+  // Each count flag, when given, must be at least 1: 0 is not "the default".
+  const std::pair<const char*, int*> counts[] = {
+      {"threads", &p->solver.threads},
+      {"max_iterations", &p->solver.max_outer_iterations},
+      {"max_inner_iterations", &p->solver.max_inner_iterations}};
+  for (const auto& [name, target] : counts) {
+    if (!FlagGiven(name)) continue;
+    const int value = std::stoi(gflags::GetCommandLineFlagInfoOrDie(name).current_value);
+    if (value < 1) {
+      throw InputError("--" + std::string(name) + "=" + std::to_string(value) +
+                       ": give at least 1 (leave the flag out for the problem file's value)");
+    }
+    *target = value;
   }
-  if (FLAGS_max_iterations > 0) p->solver.max_outer_iterations = FLAGS_max_iterations;
-  if (FLAGS_max_inner_iterations > 0) p->solver.max_inner_iterations = FLAGS_max_inner_iterations;
   if (!FLAGS_lifted_jacobians.empty()) {
     if (FLAGS_lifted_jacobians != "analytic" && FLAGS_lifted_jacobians != "autodiff") {
       throw InputError("--lifted_jacobians=" + FLAGS_lifted_jacobians + ": use analytic or autodiff");
@@ -110,8 +126,14 @@ void ApplyFlags(dirtrel::Problem* p) {
       !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
     throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres or auto");
   }
-  if (FLAGS_tolerance < 0) throw InputError("--tolerance must be positive");
-  if (FLAGS_tolerance > 0) p->solver.tolerance = FLAGS_tolerance;
+  if (FlagGiven("tolerance")) {
+    if (!std::isfinite(FLAGS_tolerance) || !(FLAGS_tolerance > 0.0)) {
+      throw InputError("--tolerance=" + gflags::GetCommandLineFlagInfoOrDie("tolerance").current_value +
+                       ": give a finite number > 0, e.g. 1e-6 (leave the flag out for the "
+                       "problem file's value)");
+    }
+    p->solver.tolerance = FLAGS_tolerance;
+  }
 }
 
 void PrintIteration(const dirtrel::OuterIterationRecord& r) {
@@ -193,6 +215,33 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
   }
 }
 
+// After status "infeasible": which constraints could not be met, and by how much.
+void PrintInfeasible(const dirtrel::Solution& s, const std::string& json) {
+  constexpr size_t kListed = 10;
+  double rho_from = 0.0, rho_to = 0.0;
+  if (!s.history.empty()) {
+    const size_t n = s.history.size();
+    rho_from = s.history[n > 4 ? n - 4 : 0].rho;
+    rho_to = s.history.back().rho;
+  }
+  std::printf("infeasible: the constraints cannot be met near this trajectory: the violation "
+              "stopped falling\n"
+              "  while rho grew from %.1e to %.1e (%s holds the closest iterate,\n"
+              "  \"status\": \"infeasible\"). Not met (largest violation first):\n",
+              rho_from, rho_to, json.c_str());
+  for (size_t k = 0; k < s.unmet_constraints.size() && k < kListed; ++k) {
+    std::printf("    %-40s  %.3e\n", s.unmet_constraints[k].first.c_str(),
+                s.unmet_constraints[k].second);
+  }
+  if (s.unmet_constraints.size() > kListed) {
+    std::printf("    ... and %zu more (unmet_constraints in %s)\n",
+                s.unmet_constraints.size() - kListed, json.c_str());
+  }
+  std::printf("  Check that x0, the goal, the bounds and the obstacles are consistent (an obstacle\n"
+              "  must not contain x0 or the goal; the goal must lie inside the state bounds; the\n"
+              "  input bounds must allow the motion), or widen time.max.\n");
+}
+
 int Run() {
   if (FLAGS_list_robots) return ListRobots();
   if (FLAGS_problem.empty()) {
@@ -210,6 +259,8 @@ int Run() {
   options.ceres_progress = FLAGS_verbose;
   if (!FLAGS_initial_guess.empty()) {
     const dirtrel::Solution previous = dirtrel::ReadSolutionJson(FLAGS_initial_guess);
+    dirtrel::CheckSolutionNumbers(previous, FLAGS_initial_guess,
+                                  dirtrel::SolutionUse::kInitialGuess);
     options.initial_guess =
         dirtrel::GuessFromSolution(problem, *robot, previous, FLAGS_initial_guess);
     options.initial_guess_source = FLAGS_initial_guess;
@@ -259,6 +310,10 @@ int Run() {
   if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
     PrintNotConvergedHint(problem, s, json);
   }
+  if (s.status == "infeasible") {
+    PrintInfeasible(s, json);
+    return kExitInfeasible;
+  }
   return s.converged ? kExitConverged : kExitNotConverged;
 }
 
@@ -270,6 +325,6 @@ int main(int argc, char** argv) {
       "solves a trajectory-optimisation problem with DIRTRAN or DIRTREL\n"
       "  dirtrel_solve --problem=data/problems/pendulum.yaml [--method=dirtrel] [--out=DIR]\n"
       "exit codes: 0 converged, 2 bad input, 3 not converged (best iterate still written),\n"
-      "1 unexpected internal error",
+      "4 locally infeasible (the unmet constraints are listed), 1 unexpected internal error",
       Run);
 }

@@ -2,22 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "solver/io/gnuplot.h"
 #include "solver/simulation/gnuplot_datum.h"
 
 namespace dirtrel {
 
-bool PlotFunnel(const Solution& plan, const std::vector<ClosedLoopTrajectory>& samples,
-                const std::string& title, const std::string& png_path, std::string* message) {
-  auto fail = [&](const std::string& why) {
-    if (message != nullptr) *message = png_path + ": no plot: " + why;
-    return false;
-  };
+bool FunnelPlotJob(const Solution& plan, const std::vector<ClosedLoopTrajectory>& samples,
+                   const std::string& title, FunnelPlotScript* job, std::string* why) {
   const int N = static_cast<int>(plan.x.rows());
   const int nx = static_cast<int>(plan.x.cols());
   if (N == 0 || static_cast<int>(plan.E.size()) != N) {
-    return fail("the solution has no funnel E (solve with robust.D)");
+    if (why != nullptr) *why = "the solution has no funnel E (solve with robust.D)";
+    return false;
   }
   // funnel.dat: t, then per state: nominal, lower, upper.
   std::string funnel = "# t (x lo hi)...\n";
@@ -62,27 +60,41 @@ bool PlotFunnel(const Solution& plan, const std::vector<ClosedLoopTrajectory>& s
         j < static_cast<int>(plan.state_names.size()) ? plan.state_names[j] : "x" + std::to_string(j);
     s += j + 1 == nx ? "set xlabel 'time (s)'\n" : "unset xlabel\n";
     s += j == 0 ? "set key top left\n" : "set key off\n";
+    // funnel.dat holds 3 columns per state after t; samples.dat and deviations.dat hold one.
     const std::string c = std::to_string(2 + 3 * j);
     const std::string lo = std::to_string(3 + 3 * j), hi = std::to_string(4 + 3 * j);
+    const std::string sample_column = std::to_string(2 + j);
     // Left: the states themselves.
     s += "set ylabel " + GnuplotQuote(name) + "\n";
     s += "plot 'funnel.dat' using 1:" + lo + ":" + hi +
          " with filledcurves fs transparent solid 0.3 noborder lc rgb '#1f77b4' title "
          "'nominal +- sqrt(E_jj)'";
     s += ", 'funnel.dat' using 1:" + c + " with lines lw 2 lc rgb '#1f77b4' title 'nominal'";
-    s += ", 'samples.dat' using 1:" + c +
+    s += ", 'samples.dat' using 1:" + sample_column +
          " with lines lw 1 lc rgb '#b0d62728' title 'closed-loop samples'\n";
     // Right: deviations from the nominal at the knots, against the band +- sqrt(E_jj).
     s += "set ylabel " + GnuplotQuote(name + " - nominal (at the knots)") + "\n";
     s += "plot 'funnel.dat' using 1:($" + lo + "-$" + c + "):($" + hi + "-$" + c +
          ") with filledcurves fs transparent solid 0.3 noborder lc rgb '#1f77b4' title "
          "'+- sqrt(E_jj)'";
-    s += ", 'deviations.dat' using 1:" + std::to_string(2 + j) +
+    s += ", 'deviations.dat' using 1:" + sample_column +
          " with linespoints lw 1 pt 7 ps 0.4 lc rgb '#b0d62728' title 'samples'\n";
   }
   s += "unset multiplot\nunset output\n";
-  return RenderGnuplotPng(
-      s, {{"funnel.dat", funnel}, {"samples.dat", runs}, {"deviations.dat", deviations}}, png_path, message);
+  job->script = std::move(s);
+  job->files = {{"funnel.dat", funnel}, {"samples.dat", runs}, {"deviations.dat", deviations}};
+  return true;
+}
+
+bool PlotFunnel(const Solution& plan, const std::vector<ClosedLoopTrajectory>& samples,
+                const std::string& title, const std::string& png_path, std::string* message) {
+  FunnelPlotScript job;
+  std::string why;
+  if (!FunnelPlotJob(plan, samples, title, &job, &why)) {
+    if (message != nullptr) *message = png_path + ": no plot: " + why;
+    return false;
+  }
+  return RenderGnuplotPng(job.script, job.files, png_path, message);
 }
 
 }  // namespace dirtrel

@@ -17,10 +17,22 @@
 #include <string>
 #include <vector>
 
+#include "solver/io/gnuplot.h"
 #include "solver/simulation/closed_loop_simulator.h"
 #include "solver/solution.h"
 
 namespace dirtrel {
+
+// The gnuplot script and the data files that PlotFunnel renders: what each panel plots, so
+// that a test can check the data of every panel without reading the image.
+struct FunnelPlotScript {
+  std::string script;
+  std::vector<GnuplotDataFile> files;  // funnel.dat, samples.dat, deviations.dat
+};
+
+// Builds the job; false (with `why`) when the plan has no funnel E.
+bool FunnelPlotJob(const Solution& plan, const std::vector<ClosedLoopTrajectory>& samples,
+                   const std::string& title, FunnelPlotScript* job, std::string* why);
 
 bool PlotFunnel(const Solution& plan, const std::vector<ClosedLoopTrajectory>& samples,
                 const std::string& title, const std::string& png_path, std::string* message);

@@ -25,6 +25,11 @@ struct OuterIterationRecord {
   double step_norm = 0.0;     // inf-norm of the change of the decision variables
   double seconds = 0.0;       // since the solve started
   std::string worst;          // label of the most violated constraint block
+  // Residual evaluations inside this iteration's inner solve that failed (a block returned
+  // false or a non-finite value; constraints/evaluation_failures.h), and the last one
+  // ("dynamics defect, interval 12 at [x_12]"), empty when there were none.
+  long long failed_evaluations = 0;
+  std::string last_failed_evaluation;
 };
 
 struct Solution {
@@ -76,6 +81,9 @@ struct Solution {
   // Status "infeasible": each constraint block not met at x, u, h and its violation, largest
   // first (README, "Exit codes").
   std::vector<std::pair<std::string, double>> unmet_constraints;
+  // Failed residual evaluations over the whole solve and the last one (as in the records).
+  long long failed_evaluations = 0;
+  std::string last_failed_evaluation;
 };
 
 }  // namespace dirtrel

@@ -233,6 +233,10 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   s.inner_iterations = r.inner_iterations;
   s.history.insert(s.history.end(), r.history.begin(), r.history.end());
   for (const UnmetConstraint& c : r.unmet) s.unmet_constraints.emplace_back(c.label, c.violation);
+  for (const OuterIterationRecord& rec : s.history) {  // DIRTREL: its warm start's too
+    s.failed_evaluations += rec.failed_evaluations;
+    if (rec.failed_evaluations > 0) s.last_failed_evaluation = rec.last_failed_evaluation;
+  }
   for (const auto& p : robot->Parameters()) s.parameters.push_back({p.name, p.value});
   s.state_names = robot->StateNames();
   s.input_names = robot->InputNames();

@@ -308,6 +308,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "robust_rule",
                                           "inner_solver",
                                           "inner_solver_stages",
+                                          "failed_evaluations",
                                           "history"};
   EXPECT_EQ(keys, expected);
 
@@ -323,7 +324,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
   EXPECT_EQ(history_keys,
             (std::set<std::string>{"iteration", "phase", "cost", "max_violation", "rho",
                                    "inner_iterations", "step_norm", "seconds",
-                                   "worst_constraint"}));
+                                   "worst_constraint", "failed_evaluations"}));
 
   // Shapes as documented: K is (N-1) x nu x nx, P is N x nx x nx; an empty matrix is [].
   EXPECT_EQ(root["K"].size(), 2u);

@@ -119,6 +119,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
             : std::min(options.max_inner_iterations, options.inexact_inner_iterations);
     int inner = 0;
     bool inner_converged = false;
+    const long long failures_before = pp->failures().count();
     std::string failure;
     if (options.projection) {
       projected_options.max_iterations = solver_options.max_num_iterations;
@@ -171,6 +172,8 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     record.step_norm = MaxAbsDifference(current, previous);
     record.seconds = elapsed();
     record.worst = v.worst;
+    record.failed_evaluations = pp->failures().count() - failures_before;
+    if (record.failed_evaluations > 0) record.last_failed_evaluation = pp->failures().Last();
     result.history.push_back(record);
     if (on_iteration) on_iteration(record);
     previous = current;
@@ -278,6 +281,8 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   if (result.status.empty()) result.status = "max_iterations";
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
+  result.failed_evaluations = pp->failures().count();
+  result.last_failed_evaluation = pp->failures().Last();
   if (result.status == "infeasible") result.unmet = pp->UnmetConstraints(options.tolerance);
   result.objective = pp->Objective();
   result.seconds = elapsed();

@@ -96,6 +96,9 @@ struct AugmentedLagrangianResult {
   // iterate, largest violation first, and the penalty range over which the violation did not
   // fall.
   std::vector<UnmetConstraint> unmet;
+  // Failed residual evaluations of the whole run and the last one (evaluation_failures.h).
+  long long failed_evaluations = 0;
+  std::string last_failed_evaluation;
   double infeasible_rho_from = 0.0, infeasible_rho_to = 0.0;
 };
 

@@ -16,6 +16,7 @@ namespace dirtrel {
 
 PenalizedProblem::PenalizedProblem(ceres::Problem::Options options)
     : state_(std::make_shared<PenaltyState>()),
+      failures_(std::make_shared<EvaluationFailures>()),
       problem_(std::make_unique<ceres::Problem>(options)) {}
 
 namespace {
@@ -34,28 +35,31 @@ void PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunction> cost,
                                std::vector<double*> blocks, std::string label,
                                std::string group) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(cost));
+  auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   costs_.push_back({std::move(label), std::move(group), raw->num_residuals(),
                     RawEvaluator(raw, blocks)});
   costs_.back().id = problem_->AddResidualBlock(
-      std::make_unique<CostTermResidual>(raw, state_).release(), nullptr, blocks);
+      std::make_unique<CostTermResidual>(counted, state_).release(), nullptr, blocks);
 }
 
 void PenalizedProblem::AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
                                    std::vector<double*> blocks, std::string label) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
+  auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kEquality);
   constraint_ids_.push_back(problem_->AddResidualBlock(
-      std::make_unique<EqualityPenaltyResidual>(raw, block).release(), nullptr, blocks));
+      std::make_unique<EqualityPenaltyResidual>(counted, block).release(), nullptr, blocks));
 }
 
 void PenalizedProblem::AddInequality(std::unique_ptr<ceres::CostFunction> constraint,
                                      std::vector<double*> blocks, std::string label,
                                      std::vector<double> delta) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
+  auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kInequality);
   block->delta = delta.empty() ? std::vector<double>(block->size, 1.0) : std::move(delta);
   constraint_ids_.push_back(problem_->AddResidualBlock(
-      std::make_unique<InequalityResidual>(raw, block, state_).release(), nullptr, blocks));
+      std::make_unique<InequalityResidual>(counted, block, state_).release(), nullptr, blocks));
 }
 
 std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(

@@ -22,6 +22,7 @@
 #include <ceres/problem.h>
 
 #include "solver/constraints/constraint_block.h"
+#include "solver/constraints/evaluation_failures.h"
 #include "solver/constraints/penalty_state.h"
 #include "solver/residuals/autodiff.h"
 
@@ -66,6 +67,8 @@ class PenalizedProblem {
   ceres::Problem& problem() { return *problem_; }
   PenaltyState& state() { return *state_; }
   const PenaltyState& state() const { return *state_; }
+  // The evaluations of this problem's residual blocks inside the solver that failed.
+  const EvaluationFailures& failures() const { return *failures_; }
 
   // A residual block is given either as a functor (residuals/autodiff.h), which is autodiffed
   // with DynamicAutoDiffCostFunction, or as a ready ceres::CostFunction (e.g. one with
@@ -151,6 +154,7 @@ class PenalizedProblem {
                                             std::string label, ConstraintKind kind);
 
   std::shared_ptr<PenaltyState> state_;
+  std::shared_ptr<EvaluationFailures> failures_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<CostTerm> costs_;
   std::vector<std::shared_ptr<ConstraintBlock>> constraints_;

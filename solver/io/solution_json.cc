@@ -88,6 +88,10 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("robust_rule").String(s.robust_rule);
   w.Key("inner_solver").String(s.inner_solver);
   w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
+  w.Key("failed_evaluations").BeginObject(Layout::kInline);
+  w.Key("count").Int(s.failed_evaluations);
+  w.Key("last").String(s.last_failed_evaluation);
+  w.EndObject();
   if (!s.unmet_constraints.empty()) {  // status "infeasible"
     w.Key("unmet_constraints").BeginArray();
     for (const auto& [label, violation] : s.unmet_constraints) {
@@ -111,6 +115,7 @@ std::string SolutionToJson(const Solution& s) {
     w.Key("step_norm").Number(r.step_norm);
     w.Key("seconds").Number(r.seconds);
     w.Key("worst_constraint").String(r.worst);
+    w.Key("failed_evaluations").Int(r.failed_evaluations);
     w.EndObject();
   }
   w.EndArray();
@@ -354,6 +359,11 @@ Solution ReadSolutionJson(const std::string& path) {
     s.inner_solver_stages = in.Strings(at("inner_solver_stages"));
   }
 
+  if (document["failed_evaluations"].IsDefined()) {  // optional: files before it lack it
+    const Field failed = at("failed_evaluations");
+    s.failed_evaluations = in.Int(in.At(failed, "count"));
+    s.last_failed_evaluation = in.String(in.At(failed, "last"));
+  }
   if (document["unmet_constraints"].IsDefined()) {  // optional: status "infeasible"
     const Field unmet = at("unmet_constraints");
     in.ExpectArray(unmet, kAny, "objects");
@@ -380,6 +390,9 @@ Solution ReadSolutionJson(const std::string& path) {
     // Added after dirtrel.solution/1 was first written; older files lack it.
     if (item.node.IsMap() && item.node["worst_constraint"].IsDefined()) {
       r.worst = in.String(in.At(item, "worst_constraint"));
+    }
+    if (item.node.IsMap() && item.node["failed_evaluations"].IsDefined()) {  // optional, later
+      r.failed_evaluations = in.Int(in.At(item, "failed_evaluations"));
     }
     s.history.push_back(r);
   }

@@ -140,6 +140,11 @@ void PrintIteration(const dirtrel::OuterIterationRecord& r) {
   std::printf("%5d  %-20s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
               r.phase.c_str(), r.cost, r.max_violation, r.rho, r.inner_iterations, r.step_norm,
               r.seconds, r.worst.c_str());
+  if (r.failed_evaluations > 0) {
+    // Ceres rejects such trial steps silently; say how many and where the last one was.
+    std::printf("       %lld failed evaluations (NaN/inf or false from a residual), last: %s\n",
+                r.failed_evaluations, r.last_failed_evaluation.c_str());
+  }
   std::fflush(stdout);
 }
 
@@ -191,6 +196,12 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                            const std::string& json) {
   std::printf("not converged: %s holds the best iterate (\"converged\": false).\n",
               json.c_str());
+  if (s.failed_evaluations > 0) {
+    std::printf("  %lld residual evaluations failed (the last: %s): the robot or a residual\n"
+                "  cannot be evaluated where the solver tried to go. Fix the dynamics there, or\n"
+                "  keep the states away from that region with state_bounds.\n",
+                s.failed_evaluations, s.last_failed_evaluation.c_str());
+  }
   if (s.max_violation > problem.solver.tolerance) {
     std::printf("  The constraints are still violated (max %.2e > tolerance %.2e): raise\n"
                 "  --max_iterations, or start from a better --initial_guess.\n",
@@ -303,6 +314,10 @@ int Run() {
   if (problem.robust.defined) std::printf(", robust l_W %.6g", s.cost_robust);
   std::printf("), max defect %.2e, max violation %.2e, max |u| %.4g\n", s.max_defect,
               s.max_violation, max_abs_u);
+  if (s.failed_evaluations > 0) {
+    std::printf("         %lld failed evaluations in all (failed_evaluations in %s), the last: %s\n",
+                s.failed_evaluations, json.c_str(), s.last_failed_evaluation.c_str());
+  }
   std::printf("wrote %s, %s/trajectory.csv%s\n", json.c_str(), out_dir.c_str(),
               plotted ? (", " + out_dir + "/trajectory.png").c_str() : "");
   if (FLAGS_plot && !plotted) std::fprintf(stderr, "warning: no plot: %s\n", plot_message.c_str());

@@ -55,3 +55,4 @@ add_dependencies(input_limits_test dirtrel_simulate dirtrel_benchmark)
 find_library(DIRTREL_FOREIGN_LIBRARY NAMES gflags REQUIRED)
 target_compile_definitions(elf_symbol_probe_test PRIVATE
   DIRTREL_FOREIGN_LIBRARY="${DIRTREL_FOREIGN_LIBRARY}")
+add_dependencies(output_directory_test dirtrel_simulate)

@@ -38,6 +38,7 @@
 #include "solver/error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/json_writer.h"
+#include "solver/io/output_directory.h"
 #include "solver/io/parse_number.h"
 #include "solver/io/problem_file.h"
 #include "solver/io/solution_check.h"
@@ -249,6 +250,7 @@ std::vector<Case> LoadCases(const Settings& settings, const Eigen::VectorXd& pro
   for (size_t k = 0; k < paths.size(); ++k) {
     Case c;
     c.path = paths[k];
+    dirtrel::RequireCompleteOutputSet(c.path);
     c.plan = dirtrel::ReadSolutionJson(c.path);
     dirtrel::CheckSolutionNumbers(c.plan, c.path, dirtrel::SolutionUse::kSimulation);
     c.label = labels.empty() ? c.plan.method : labels[k];

@@ -21,6 +21,7 @@
 #include "solver/input_limits.h"
 #include "solver/interrupt.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/output_directory.h"
 #include "solver/io/plot.h"
 #include "solver/io/problem_file.h"
 #include "solver/io/solution_check.h"
@@ -269,6 +270,7 @@ int Run() {
   dirtrel::SolveOptions options;
   options.ceres_progress = FLAGS_verbose;
   if (!FLAGS_initial_guess.empty()) {
+    dirtrel::RequireCompleteOutputSet(FLAGS_initial_guess);
     const dirtrel::Solution previous = dirtrel::ReadSolutionJson(FLAGS_initial_guess);
     dirtrel::CheckSolutionNumbers(previous, FLAGS_initial_guess,
                                   dirtrel::SolutionUse::kInitialGuess);
@@ -277,7 +279,12 @@ int Run() {
     options.initial_guess_source = FLAGS_initial_guess;
   }
   const std::string out_dir = FLAGS_out.empty() ? "out/" + Stem(FLAGS_problem) : FLAGS_out;
-  dirtrel::EnsureDirectory(out_dir);
+  // Locked, checked writable and cleaned of a killed run's temporaries before the solve.
+  const dirtrel::OutputDirectory out = dirtrel::OutputDirectory::Open(out_dir);
+  for (const std::string& name : out.removed_temporaries()) {
+    std::fprintf(stderr, "note: removed %s, a temporary that a killed run left\n",
+                 out.Path(name).c_str());
+  }
 
   std::printf("dirtrel_solve: %s (nx %d, nu %d, nw %d), %s, %s, N %d, T in [%g, %g] s\n",
               robot->Name().c_str(), robot->NumStates(), robot->NumInputs(),
@@ -290,6 +297,7 @@ int Run() {
   const dirtrel::Solution s = dirtrel::Solve(problem, robot, options, PrintIteration);
 
   const std::string json = out_dir + "/solution.json";
+  out.BeginPublish();  // the three files and then outputs.json: one consistent set
   dirtrel::WriteSolutionJson(s, json);
   dirtrel::WriteTrajectoryCsv(s, out_dir + "/trajectory.csv");
   std::string plot_message;
@@ -304,6 +312,9 @@ int Run() {
     }
     plotted = dirtrel::PlotTrajectory(s, out_dir + "/trajectory.png", &plot_message, plot_options);
   }
+  std::vector<std::string> published = {"solution.json", "trajectory.csv"};
+  if (plotted) published.push_back("trajectory.png");
+  out.EndPublish(published);
 
   double max_abs_u = 0.0;
   if (s.u.size() > 0) max_abs_u = s.u.cwiseAbs().maxCoeff();

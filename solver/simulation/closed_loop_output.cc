@@ -75,6 +75,10 @@ std::string ClosedLoopJson(const ClosedLoopRecord& record) {
   w.Key("angle_error").Number(record.verdict.angle_error);
   w.Key("rate_error").Number(record.verdict.rate_error);
   w.Key("reason").String(record.verdict.reason);
+  if (record.verdict.path_checked) {  // null: nothing of that kind to check
+    w.Key("worst_bound_excess").Number(record.verdict.worst_bound_excess);
+    w.Key("min_obstacle_clearance").Number(record.verdict.min_obstacle_clearance);
+  }
   w.EndObject();
   w.Key("diverged").Bool(record.run.diverged);
   w.Key("message").String(record.run.message);

@@ -21,6 +21,7 @@
 #ifndef DIRTREL_SOLVER_SIMULATION_SUCCESS_CRITERION_H_
 #define DIRTREL_SOLVER_SIMULATION_SUCCESS_CRITERION_H_
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct Verdict {
   double angle_error = 0.0;  // max over angle states of |wrap(x_a - goal_a)|, rad
   double rate_error = 0.0;   // max over rate states of |x_r - goal_r|
   std::string reason;        // why it failed, or "within tolerances"
+  // The problem's constraints along the whole closed-loop path (path_constraints.h), when a
+  // problem was given: the worst bound excess (0: none) and the smallest obstacle clearance
+  // (infinity: no obstacle); a violation fails the run.
+  bool path_checked = false;
+  double worst_bound_excess = 0.0;
+  double min_obstacle_clearance = std::numeric_limits<double>::infinity();
 };
 
 // `angle` - 2 pi k in (-pi, pi].

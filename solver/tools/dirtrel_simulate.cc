@@ -50,6 +50,7 @@
 #include "solver/simulation/funnel_coverage.h"
 #include "solver/simulation/funnel_plot.h"
 #include "solver/simulation/parameter_sweep.h"
+#include "solver/simulation/path_constraints.h"
 #include "solver/simulation/plant_parameters.h"
 #include "solver/simulation/success_criterion.h"
 #include "solver/simulation/sweep_plot.h"
@@ -150,6 +151,9 @@ struct Settings {
   std::string bounds_source;  // where the input limits came from
   dirtrel::ParameterAssignments set;
   dirtrel::DisturbanceSpec disturbance;
+  // --problem's state and input bounds and obstacles, checked on every substep of every run.
+  bool check_path = false;
+  dirtrel::PathConstraints path;
 };
 
 // A run's outcome.
@@ -176,6 +180,20 @@ Trial RunTrial(const Case& c, const Settings& settings,
   Trial t;
   t.run = c.simulator->Simulate(*c.plant, w);
   t.verdict = dirtrel::Judge(c.criterion, t.run.FinalState(), c.goal, t.run.diverged);
+  if (settings.check_path) {
+    dirtrel::PathConstraints path = settings.path;
+    path.knots = c.plan.N;
+    const dirtrel::PathReport report =
+        dirtrel::CheckPath(path, t.run, c.plan.state_names, c.plan.input_names);
+    t.verdict.path_checked = true;
+    t.verdict.worst_bound_excess = report.worst_bound_excess;
+    t.verdict.min_obstacle_clearance = report.min_obstacle_clearance;
+    if (t.verdict.success && !report.ok) {
+      t.verdict.success = false;
+      t.verdict.reason = "the closed loop breaks a constraint of " + FLAGS_problem + ": " +
+                         report.reason;
+    }
+  }
   for (const dirtrel::ParameterInfo& p : c.plant->Parameters()) {
     t.plant_parameters.emplace_back(p.name, p.value);
   }
@@ -608,6 +626,8 @@ int Run() {
     settings.bounds_source = FLAGS_problem;
     problem_goal = file.problem.goal;
     problem_robot = file.problem.robot;
+    settings.check_path = true;
+    settings.path = dirtrel::PathConstraintsOf(file.problem);
   }
   if (!FLAGS_u_lower.empty()) settings.u_lower = ParseVector(FLAGS_u_lower, "--u_lower");
   if (!FLAGS_u_upper.empty()) settings.u_upper = ParseVector(FLAGS_u_upper, "--u_upper");

@@ -25,6 +25,11 @@ struct OuterIterationRecord {
   double step_norm = 0.0;     // inf-norm of the change of the decision variables
   double seconds = 0.0;       // since the solve started
   std::string worst;          // label of the most violated constraint block
+  // Residual evaluations inside this iteration's inner solve that failed (a block returned
+  // false or a non-finite value; constraints/evaluation_failures.h), and the last one
+  // ("dynamics defect, interval 12 at [x_12]"), empty when there were none.
+  long long failed_evaluations = 0;
+  std::string last_failed_evaluation;
 };
 
 struct Solution {
@@ -51,7 +56,8 @@ struct Solution {
   double max_violation = 0.0; // max violation of every constraint, as the solver measures it
   bool converged = false;
   std::string status;         // "converged", "max_iterations", "stalled" (auto: an earlier
-                              // run that stalled ended best), "interrupted", "failed: ..."
+                              // run that stalled ended best), "infeasible", "interrupted",
+                              // "failed: ..."
   int outer_iterations = 0;
   int inner_iterations = 0;
   double solve_seconds = 0.0;  // the whole solve, including a DIRTREL's DIRTRAN warm start
@@ -75,6 +81,12 @@ struct Solution {
   // one asked for ("auto", "reduced" or "lifted").
   std::string formulation, formulation_requested;
   std::vector<OuterIterationRecord> history;
+  // Status "infeasible": each constraint block not met at x, u, h and its violation, largest
+  // first (README, "Exit codes").
+  std::vector<std::pair<std::string, double>> unmet_constraints;
+  // Failed residual evaluations over the whole solve and the last one (as in the records).
+  long long failed_evaluations = 0;
+  std::string last_failed_evaluation;
 };
 
 }  // namespace dirtrel

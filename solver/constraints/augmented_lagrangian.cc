@@ -9,6 +9,7 @@
 #include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 
+#include "solver/constraints/infeasibility_detector.h"
 #include "solver/constraints/parameter_snapshot.h"
 #include "solver/constraints/projected_levenberg_marquardt.h"
 #include "solver/interrupt.h"
@@ -103,6 +104,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
 
   double last_violation = std::numeric_limits<double>::infinity();
   int stalled_iterations = 0;
+  InfeasibilityDetector infeasibility(options.tolerance, options.max_rho);
   ProjectedLmOptions projected_options;
   projected_options.function_tolerance = options.function_tolerance;
   projected_options.parameter_tolerance = options.parameter_tolerance;
@@ -117,6 +119,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
             : std::min(options.max_inner_iterations, options.inexact_inner_iterations);
     int inner = 0;
     bool inner_converged = false;
+    const long long failures_before = pp->failures().count();
     std::string failure;
     if (options.projection) {
       projected_options.max_iterations = solver_options.max_num_iterations;
@@ -169,6 +172,8 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     record.step_norm = MaxAbsDifference(current, previous);
     record.seconds = elapsed();
     record.worst = v.worst;
+    record.failed_evaluations = pp->failures().count() - failures_before;
+    if (record.failed_evaluations > 0) record.last_failed_evaluation = pp->failures().Last();
     result.history.push_back(record);
     if (on_iteration) on_iteration(record);
     previous = current;
@@ -193,6 +198,15 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     if (StopRequested()) {
       result.status = "interrupted";
       break;
+    }
+    if (options.detect_infeasibility && phase != Phase::kBarrier) {
+      infeasibility.Observe(static_cast<int>(phase), vmax, rho, inner_converged);
+      if (infeasibility.Infeasible()) {
+        result.status = "infeasible";
+        result.infeasible_rho_from = infeasibility.WindowStartRho();
+        result.infeasible_rho_to = infeasibility.WindowEndRho();
+        break;
+      }
     }
 
     if (phase == Phase::kFeasibility) {
@@ -228,8 +242,11 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
         wants_barrier ? (phase == Phase::kBarrier &&
                          state.mu <= options.barrier_mu_min * (1 + 1e-12))
                       : true;
+    // Penalty mode: no multiplier left on an inactive inequality (barriers have none).
+    const bool complementary =
+        phase == Phase::kBarrier || v.complementarity <= options.tolerance;
     if (phase != Phase::kFeasibility && vmax <= options.tolerance && inner_converged &&
-        barrier_done) {
+        barrier_done && complementary) {
       result.converged = true;
       result.status = "converged";
       best = current;
@@ -264,6 +281,9 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   if (result.status.empty()) result.status = "max_iterations";
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
+  result.failed_evaluations = pp->failures().count();
+  result.last_failed_evaluation = pp->failures().Last();
+  if (result.status == "infeasible") result.unmet = pp->UnmetConstraints(options.tolerance);
   result.objective = pp->Objective();
   result.seconds = elapsed();
   return result;

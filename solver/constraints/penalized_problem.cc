@@ -16,6 +16,7 @@ namespace dirtrel {
 
 PenalizedProblem::PenalizedProblem(ceres::Problem::Options options)
     : state_(std::make_shared<PenaltyState>()),
+      failures_(std::make_shared<EvaluationFailures>()),
       problem_(std::make_unique<ceres::Problem>(options)) {}
 
 namespace {
@@ -34,28 +35,31 @@ void PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunction> cost,
                                std::vector<double*> blocks, std::string label,
                                std::string group) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(cost));
+  auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   costs_.push_back({std::move(label), std::move(group), raw->num_residuals(),
                     RawEvaluator(raw, blocks)});
   costs_.back().id = problem_->AddResidualBlock(
-      std::make_unique<CostTermResidual>(raw, state_).release(), nullptr, blocks);
+      std::make_unique<CostTermResidual>(counted, state_).release(), nullptr, blocks);
 }
 
 void PenalizedProblem::AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
                                    std::vector<double*> blocks, std::string label) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
+  auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kEquality);
   constraint_ids_.push_back(problem_->AddResidualBlock(
-      std::make_unique<EqualityPenaltyResidual>(raw, block).release(), nullptr, blocks));
+      std::make_unique<EqualityPenaltyResidual>(counted, block).release(), nullptr, blocks));
 }
 
 void PenalizedProblem::AddInequality(std::unique_ptr<ceres::CostFunction> constraint,
                                      std::vector<double*> blocks, std::string label,
                                      std::vector<double> delta) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
+  auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kInequality);
   block->delta = delta.empty() ? std::vector<double>(block->size, 1.0) : std::move(delta);
   constraint_ids_.push_back(problem_->AddResidualBlock(
-      std::make_unique<InequalityResidual>(raw, block, state_).release(), nullptr, blocks));
+      std::make_unique<InequalityResidual>(counted, block, state_).release(), nullptr, blocks));
 }
 
 std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(
@@ -96,7 +100,8 @@ ViolationReport PenalizedProblem::Violation() const {
       report.equality = std::numeric_limits<double>::infinity();
       return report;
     }
-    for (double value : v) {
+    for (size_t row = 0; row < v.size(); ++row) {
+      const double value = v[row];
       double violation;
       if (block->kind == ConstraintKind::kEquality) {
         violation = std::abs(value);
@@ -104,6 +109,10 @@ ViolationReport PenalizedProblem::Violation() const {
       } else {
         violation = std::max(0.0, -value);
         report.inequality = std::max(report.inequality, violation);
+        const double multiplier = block->lambda[row] / block->rho;
+        if (value > 0.0 && multiplier > 0.0) {
+          report.complementarity = std::max(report.complementarity, std::min(value, multiplier));
+        }
         report.min_slack = std::min(report.min_slack, value);
       }
       if (!std::isfinite(value)) violation = std::numeric_limits<double>::infinity();
@@ -114,6 +123,31 @@ ViolationReport PenalizedProblem::Violation() const {
     }
   }
   return report;
+}
+
+std::vector<UnmetConstraint> PenalizedProblem::UnmetConstraints(double tolerance) const {
+  std::vector<UnmetConstraint> unmet;
+  std::vector<double> v;
+  for (const auto& block : constraints_) {
+    v.resize(block->size);
+    double worst = 0.0;
+    if (!block->evaluate(v.data())) {
+      worst = std::numeric_limits<double>::infinity();
+    } else {
+      for (double value : v) {
+        const double violation = !std::isfinite(value) ? std::numeric_limits<double>::infinity()
+                                 : block->kind == ConstraintKind::kEquality ? std::abs(value)
+                                                                             : -value;
+        worst = std::max(worst, violation);
+      }
+    }
+    if (worst > tolerance) unmet.push_back({block->label, worst});
+  }
+  std::stable_sort(unmet.begin(), unmet.end(), [](const UnmetConstraint& a,
+                                                  const UnmetConstraint& b) {
+    return a.violation > b.violation;
+  });
+  return unmet;
 }
 
 void PenalizedProblem::UpdateMultipliers() {

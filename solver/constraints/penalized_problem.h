@@ -22,6 +22,7 @@
 #include <ceres/problem.h>
 
 #include "solver/constraints/constraint_block.h"
+#include "solver/constraints/evaluation_failures.h"
 #include "solver/constraints/penalty_state.h"
 #include "solver/residuals/autodiff.h"
 
@@ -33,8 +34,19 @@ struct ViolationReport {
   double min_slack = kNoInequalities;  // min g over all inequalities
   std::string worst;        // label of the most violated block
   bool evaluation_failed = false;
+  // max over the inequality rows of min(g, lambda / rho) where g > 0: a multiplier kept on a
+  // constraint that is not active (PHR complementarity). Not part of max(): a feasible point
+  // where it is positive is no KKT point (two bounds of one variable could both carry a
+  // multiplier and hold it between them, anywhere but at the optimum).
+  double complementarity = 0.0;
   double max() const { return equality > inequality ? equality : inequality; }
   static constexpr double kNoInequalities = 1e300;
+};
+
+// A constraint block that is not met: its label ("obstacle 0, knot 12") and violation.
+struct UnmetConstraint {
+  std::string label;
+  double violation = 0.0;
 };
 
 namespace penalized_detail {
@@ -55,6 +67,8 @@ class PenalizedProblem {
   ceres::Problem& problem() { return *problem_; }
   PenaltyState& state() { return *state_; }
   const PenaltyState& state() const { return *state_; }
+  // The evaluations of this problem's residual blocks inside the solver that failed.
+  const EvaluationFailures& failures() const { return *failures_; }
 
   // A residual block is given either as a functor (residuals/autodiff.h), which is autodiffed
   // with DynamicAutoDiffCostFunction, or as a ready ceres::CostFunction (e.g. one with
@@ -93,6 +107,9 @@ class PenalizedProblem {
   double Objective(const std::string& group = "") const;
   // Violation of every constraint at the current parameter values.
   ViolationReport Violation() const;
+  // The constraint blocks violated by more than `tolerance` (the largest violation of each
+  // block's rows, infinity where it cannot be evaluated), largest first.
+  std::vector<UnmetConstraint> UnmetConstraints(double tolerance) const;
   // lambda += rho c (equalities); lambda = max(0, lambda - rho g) (inequalities), with each
   // block's rho.
   void UpdateMultipliers();
@@ -137,6 +154,7 @@ class PenalizedProblem {
                                             std::string label, ConstraintKind kind);
 
   std::shared_ptr<PenaltyState> state_;
+  std::shared_ptr<EvaluationFailures> failures_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<CostTerm> costs_;
   std::vector<std::shared_ptr<ConstraintBlock>> constraints_;

@@ -9,10 +9,14 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 #include <yaml-cpp/yaml.h>
 
 #include "solver/error.h"
+#include "solver/input_limits.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/bounded_file.h"
 #include "solver/io/json_writer.h"
 
 namespace dirtrel {
@@ -86,6 +90,20 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
   w.Key("formulation").String(s.formulation);
   w.Key("formulation_requested").String(s.formulation_requested);
+  w.Key("failed_evaluations").BeginObject(Layout::kInline);
+  w.Key("count").Int(s.failed_evaluations);
+  w.Key("last").String(s.last_failed_evaluation);
+  w.EndObject();
+  if (!s.unmet_constraints.empty()) {  // status "infeasible"
+    w.Key("unmet_constraints").BeginArray();
+    for (const auto& [label, violation] : s.unmet_constraints) {
+      w.BeginObject(Layout::kInline);
+      w.Key("constraint").String(label);
+      w.Key("violation").Number(violation);
+      w.EndObject();
+    }
+    w.EndArray();
+  }
 
   w.Key("history").BeginArray();
   for (const OuterIterationRecord& r : s.history) {
@@ -99,6 +117,7 @@ std::string SolutionToJson(const Solution& s) {
     w.Key("step_norm").Number(r.step_norm);
     w.Key("seconds").Number(r.seconds);
     w.Key("worst_constraint").String(r.worst);
+    w.Key("failed_evaluations").Int(r.failed_evaluations);
     w.EndObject();
   }
   w.EndArray();
@@ -253,12 +272,15 @@ class FieldReader {
 
 Solution ReadSolutionJson(const std::string& path) {
   YAML::Node document;
-  try {
-    document = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
+  if (::access(path.c_str(), F_OK) != 0) {
     throw InputError(path +
                      ": cannot read the file; check the path (dirtrel_solve writes it "
                      "as <output dir>/solution.json)");
+  }
+  // A regular file of bounded size: a directory, FIFO or device is an error that names it.
+  const std::string text = ReadBoundedFile(path, kMaxSolutionFileBytes, "solution file");
+  try {
+    document = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path + ": not valid JSON: " + e.what() +
                      "; the file is damaged or truncated: regenerate it by solving again");
@@ -343,6 +365,21 @@ Solution ReadSolutionJson(const std::string& path) {
     s.inner_solver_stages = in.Strings(at("inner_solver_stages"));
   }
 
+  if (document["failed_evaluations"].IsDefined()) {  // optional: files before it lack it
+    const Field failed = at("failed_evaluations");
+    s.failed_evaluations = in.Int(in.At(failed, "count"));
+    s.last_failed_evaluation = in.String(in.At(failed, "last"));
+  }
+  if (document["unmet_constraints"].IsDefined()) {  // optional: status "infeasible"
+    const Field unmet = at("unmet_constraints");
+    in.ExpectArray(unmet, kAny, "objects");
+    for (size_t i = 0; i < unmet.node.size(); ++i) {
+      const Field item = FieldReader::At(unmet, i);
+      s.unmet_constraints.emplace_back(in.String(in.At(item, "constraint")),
+                                       in.Number(in.At(item, "violation")));
+    }
+  }
+
   const Field history = at("history");
   in.ExpectArray(history, kAny, "objects");
   for (size_t i = 0; i < history.node.size(); ++i) {
@@ -359,6 +396,9 @@ Solution ReadSolutionJson(const std::string& path) {
     // Added after dirtrel.solution/1 was first written; older files lack it.
     if (item.node.IsMap() && item.node["worst_constraint"].IsDefined()) {
       r.worst = in.String(in.At(item, "worst_constraint"));
+    }
+    if (item.node.IsMap() && item.node["failed_evaluations"].IsDefined()) {  // optional, later
+      r.failed_evaluations = in.Int(in.At(item, "failed_evaluations"));
     }
     s.history.push_back(r);
   }

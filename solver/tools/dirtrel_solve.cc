@@ -4,7 +4,9 @@
 //
 // Writes DIR/solution.json, DIR/trajectory.csv and DIR/trajectory.png. Exit codes: 0 converged,
 // 2 bad input (the message says what to fix), 3 not converged (the best iterate is still
-// written, with "converged": false).
+// written, with "converged": false), 4 locally infeasible (written too; the unmet constraints
+// are listed).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,10 +18,13 @@
 
 #include "plugins/loader.h"
 #include "solver/error.h"
+#include "solver/input_limits.h"
 #include "solver/interrupt.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/output_directory.h"
 #include "solver/io/plot.h"
 #include "solver/io/problem_file.h"
+#include "solver/io/solution_check.h"
 #include "solver/io/solution_json.h"
 #include "solver/io/trajectory_csv.h"
 #include "solver/prepare_problem.h"
@@ -72,6 +77,7 @@ namespace {
 constexpr int kExitConverged = 0;
 using dirtrel::kExitBadInput;
 constexpr int kExitNotConverged = 3;
+constexpr int kExitInfeasible = 4;
 
 std::string Stem(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -88,8 +94,12 @@ void ApplyFlags(dirtrel::Problem* p) {
   if (!FLAGS_integrator.empty() && !dirtrel::ParseIntegrator(FLAGS_integrator, &p->integrator)) {
     throw InputError("--integrator=" + FLAGS_integrator + ": use euler, midpoint or rk4");
   }
-  if (FLAGS_knots != 0) {
-    if (FLAGS_knots < 2) throw InputError("--knots must be at least 2");
+  using dirtrel::FlagGiven;
+  if (FlagGiven("knots")) {
+    if (FLAGS_knots < 2 || FLAGS_knots > dirtrel::kMaxKnots) {
+      throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
+                       std::to_string(dirtrel::kMaxKnots));
+    }
     for (auto& o : p->obstacles) {
       // Knot ranges that ended at the last knot keep ending there.
       if (o.last_knot == p->knots - 1) o.last_knot = FLAGS_knots - 1;
@@ -99,13 +109,20 @@ void ApplyFlags(dirtrel::Problem* p) {
   if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {
     throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use paper or support");
   }
-  if (FLAGS_threads < 0) throw InputError("--threads must be positive");
-  if (FLAGS_threads > 0) p->solver.threads = FLAGS_threads;
-  if (FLAGS_max_iterations < 0 || FLAGS_max_inner_iterations < 0) {
-    throw InputError("--max_iterations and --max_inner_iterations must be positive");
+  // Each count flag, when given, must be at least 1: 0 is not "the default".
+  const std::pair<const char*, int*> counts[] = {
+      {"threads", &p->solver.threads},
+      {"max_iterations", &p->solver.max_outer_iterations},
+      {"max_inner_iterations", &p->solver.max_inner_iterations}};
+  for (const auto& [name, target] : counts) {
+    if (!FlagGiven(name)) continue;
+    const int value = std::stoi(gflags::GetCommandLineFlagInfoOrDie(name).current_value);
+    if (value < 1) {
+      throw InputError("--" + std::string(name) + "=" + std::to_string(value) +
+                       ": give at least 1 (leave the flag out for the problem file's value)");
+    }
+    *target = value;
   }
-  if (FLAGS_max_iterations > 0) p->solver.max_outer_iterations = FLAGS_max_iterations;
-  if (FLAGS_max_inner_iterations > 0) p->solver.max_inner_iterations = FLAGS_max_inner_iterations;
   if (!FLAGS_lifted_jacobians.empty()) {
     if (FLAGS_lifted_jacobians != "analytic" && FLAGS_lifted_jacobians != "autodiff") {
       throw InputError("--lifted_jacobians=" + FLAGS_lifted_jacobians + ": use analytic or autodiff");
@@ -120,14 +137,25 @@ void ApplyFlags(dirtrel::Problem* p) {
       !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {
     throw InputError("--formulation=" + FLAGS_formulation + ": use auto, reduced or lifted");
   }
-  if (FLAGS_tolerance < 0) throw InputError("--tolerance must be positive");
-  if (FLAGS_tolerance > 0) p->solver.tolerance = FLAGS_tolerance;
+  if (FlagGiven("tolerance")) {
+    if (!std::isfinite(FLAGS_tolerance) || !(FLAGS_tolerance > 0.0)) {
+      throw InputError("--tolerance=" + gflags::GetCommandLineFlagInfoOrDie("tolerance").current_value +
+                       ": give a finite number > 0, e.g. 1e-6 (leave the flag out for the "
+                       "problem file's value)");
+    }
+    p->solver.tolerance = FLAGS_tolerance;
+  }
 }
 
 void PrintIteration(const dirtrel::OuterIterationRecord& r) {
   std::printf("%5d  %-20s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
               r.phase.c_str(), r.cost, r.max_violation, r.rho, r.inner_iterations, r.step_norm,
               r.seconds, r.worst.c_str());
+  if (r.failed_evaluations > 0) {
+    // Ceres rejects such trial steps silently; say how many and where the last one was.
+    std::printf("       %lld failed evaluations (NaN/inf or false from a residual), last: %s\n",
+                r.failed_evaluations, r.last_failed_evaluation.c_str());
+  }
   std::fflush(stdout);
 }
 
@@ -179,6 +207,12 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                            const std::string& json) {
   std::printf("not converged: %s holds the best iterate (\"converged\": false).\n",
               json.c_str());
+  if (s.failed_evaluations > 0) {
+    std::printf("  %lld residual evaluations failed (the last: %s): the robot or a residual\n"
+                "  cannot be evaluated where the solver tried to go. Fix the dynamics there, or\n"
+                "  keep the states away from that region with state_bounds.\n",
+                s.failed_evaluations, s.last_failed_evaluation.c_str());
+  }
   if (s.max_violation > problem.solver.tolerance) {
     std::printf("  The constraints are still violated (max %.2e > tolerance %.2e): raise\n"
                 "  --max_iterations, or start from a better --initial_guess.\n",
@@ -202,6 +236,33 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
   }
 }
 
+// After status "infeasible": which constraints could not be met, and by how much.
+void PrintInfeasible(const dirtrel::Solution& s, const std::string& json) {
+  constexpr size_t kListed = 10;
+  double rho_from = 0.0, rho_to = 0.0;
+  if (!s.history.empty()) {
+    const size_t n = s.history.size();
+    rho_from = s.history[n > 4 ? n - 4 : 0].rho;
+    rho_to = s.history.back().rho;
+  }
+  std::printf("infeasible: the constraints cannot be met near this trajectory: the violation "
+              "stopped falling\n"
+              "  while rho grew from %.1e to %.1e (%s holds the closest iterate,\n"
+              "  \"status\": \"infeasible\"). Not met (largest violation first):\n",
+              rho_from, rho_to, json.c_str());
+  for (size_t k = 0; k < s.unmet_constraints.size() && k < kListed; ++k) {
+    std::printf("    %-40s  %.3e\n", s.unmet_constraints[k].first.c_str(),
+                s.unmet_constraints[k].second);
+  }
+  if (s.unmet_constraints.size() > kListed) {
+    std::printf("    ... and %zu more (unmet_constraints in %s)\n",
+                s.unmet_constraints.size() - kListed, json.c_str());
+  }
+  std::printf("  Check that x0, the goal, the bounds and the obstacles are consistent (an obstacle\n"
+              "  must not contain x0 or the goal; the goal must lie inside the state bounds; the\n"
+              "  input bounds must allow the motion), or widen time.max.\n");
+}
+
 int Run() {
   if (FLAGS_list_robots) return ListRobots();
   if (FLAGS_problem.empty()) {
@@ -218,13 +279,21 @@ int Run() {
   dirtrel::SolveOptions options;
   options.ceres_progress = FLAGS_verbose;
   if (!FLAGS_initial_guess.empty()) {
+    dirtrel::RequireCompleteOutputSet(FLAGS_initial_guess);
     const dirtrel::Solution previous = dirtrel::ReadSolutionJson(FLAGS_initial_guess);
+    dirtrel::CheckSolutionNumbers(previous, FLAGS_initial_guess,
+                                  dirtrel::SolutionUse::kInitialGuess);
     options.initial_guess =
         dirtrel::GuessFromSolution(problem, *robot, previous, FLAGS_initial_guess);
     options.initial_guess_source = FLAGS_initial_guess;
   }
   const std::string out_dir = FLAGS_out.empty() ? "out/" + Stem(FLAGS_problem) : FLAGS_out;
-  dirtrel::EnsureDirectory(out_dir);
+  // Locked, checked writable and cleaned of a killed run's temporaries before the solve.
+  const dirtrel::OutputDirectory out = dirtrel::OutputDirectory::Open(out_dir);
+  for (const std::string& name : out.removed_temporaries()) {
+    std::fprintf(stderr, "note: removed %s, a temporary that a killed run left\n",
+                 out.Path(name).c_str());
+  }
 
   std::printf("dirtrel_solve: %s (nx %d, nu %d, nw %d), %s, %s, N %d, T in [%g, %g] s\n",
               robot->Name().c_str(), robot->NumStates(), robot->NumInputs(),
@@ -237,6 +306,7 @@ int Run() {
   const dirtrel::Solution s = dirtrel::Solve(problem, robot, options, PrintIteration);
 
   const std::string json = out_dir + "/solution.json";
+  out.BeginPublish();  // the three files and then outputs.json: one consistent set
   dirtrel::WriteSolutionJson(s, json);
   dirtrel::WriteTrajectoryCsv(s, out_dir + "/trajectory.csv");
   std::string plot_message;
@@ -251,6 +321,9 @@ int Run() {
     }
     plotted = dirtrel::PlotTrajectory(s, out_dir + "/trajectory.png", &plot_message, plot_options);
   }
+  std::vector<std::string> published = {"solution.json", "trajectory.csv"};
+  if (plotted) published.push_back("trajectory.png");
+  out.EndPublish(published);
 
   double max_abs_u = 0.0;
   if (s.u.size() > 0) max_abs_u = s.u.cwiseAbs().maxCoeff();
@@ -261,12 +334,20 @@ int Run() {
   if (problem.robust.defined) std::printf(", robust l_W %.6g", s.cost_robust);
   std::printf("), max defect %.2e, max violation %.2e, max |u| %.4g\n", s.max_defect,
               s.max_violation, max_abs_u);
+  if (s.failed_evaluations > 0) {
+    std::printf("         %lld failed evaluations in all (failed_evaluations in %s), the last: %s\n",
+                s.failed_evaluations, json.c_str(), s.last_failed_evaluation.c_str());
+  }
   std::printf("wrote %s, %s/trajectory.csv%s\n", json.c_str(), out_dir.c_str(),
               plotted ? (", " + out_dir + "/trajectory.png").c_str() : "");
   if (FLAGS_plot && !plotted) std::fprintf(stderr, "warning: no plot: %s\n", plot_message.c_str());
   // "stalled": an auto run whose best iterate came from a run that stalled.
   if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
     PrintNotConvergedHint(problem, s, json);
+  }
+  if (s.status == "infeasible") {
+    PrintInfeasible(s, json);
+    return kExitInfeasible;
   }
   return s.converged ? kExitConverged : kExitNotConverged;
 }
@@ -279,6 +360,6 @@ int main(int argc, char** argv) {
       "solves a trajectory-optimisation problem with DIRTRAN or DIRTREL\n"
       "  dirtrel_solve --problem=data/problems/pendulum.yaml [--method=dirtrel] [--out=DIR]\n"
       "exit codes: 0 converged, 2 bad input, 3 not converged (best iterate still written),\n"
-      "1 unexpected internal error",
+      "4 locally infeasible (the unmet constraints are listed), 1 unexpected internal error",
       Run);
 }

@@ -26,6 +26,7 @@ constexpr int kMaxKnots = 10000;
 constexpr std::uintmax_t kMaxProblemFileBytes = std::uintmax_t{1} << 20;    // 1 MiB
 constexpr std::uintmax_t kMaxSolutionFileBytes = std::uintmax_t{64} << 20;  // 64 MiB
 constexpr double kMaxMagnitude = 1e9;
+constexpr const char* kMaxMagnitudeText = "1e9";  // kMaxMagnitude as the messages write it
 constexpr double kMinDisturbanceEigenvalue = 1e-12;
 constexpr double kMaxDisturbanceConditioning = 1e12;
 

@@ -234,7 +234,7 @@ class ProblemChecker {
                (m.cols() == 1 ? "entry " + std::to_string(i)
                               : "entry (" + std::to_string(i) + "," + std::to_string(j) + ")") +
                    " is " + Num(m(i, j)) + "; entries are limited to magnitude " +
-                   Num(kMaxMagnitude) + " (README, \"Input limits\"): rescale the units");
+                   std::string(kMaxMagnitudeText) + " (README, \"Input limits\"): rescale the units");
         }
       }
     }
@@ -319,7 +319,7 @@ class ProblemChecker {
     }
     if (t.max_duration > kMaxMagnitude) {
       Fail(max_field, "is " + Num(t.max_duration) + " s, more than the limit of " +
-                          Num(kMaxMagnitude) + " s (README, \"Input limits\")");
+                          std::string(kMaxMagnitudeText) + " s (README, \"Input limits\")");
     }
     if (!(t.min_duration > 0.0)) {
       Fail(min_field, "is " + Num(t.min_duration) +
@@ -361,7 +361,7 @@ class ProblemChecker {
       for (const auto& [value, side] : {std::make_pair(lo, ".lower"), std::make_pair(hi, ".upper")}) {
         if (std::isfinite(value) && std::abs(value) > kMaxMagnitude) {
           Fail(field + side, EntryName(space, i) + " is " + Num(value) +
-                                 "; a finite bound is limited to magnitude " + Num(kMaxMagnitude) +
+                                 "; a finite bound is limited to magnitude " + std::string(kMaxMagnitudeText) +
                                  " (README, \"Input limits\"): write .inf or -.inf for no bound");
         }
       }
@@ -392,7 +392,7 @@ class ProblemChecker {
         Fail(field + ".center", "must be two finite numbers");
       }
       if (std::abs(o.cx) > kMaxMagnitude || std::abs(o.cy) > kMaxMagnitude) {
-        Fail(field + ".center", "is limited to magnitude " + Num(kMaxMagnitude) +
+        Fail(field + ".center", "is limited to magnitude " + std::string(kMaxMagnitudeText) +
                                     " per coordinate (README, \"Input limits\")");
       }
       if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {

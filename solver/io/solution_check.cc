@@ -43,7 +43,7 @@ class NumberChecker {
         }
         Fail(field, where + " is " + (std::isnan(v) ? std::string("null or NaN") : Num(v)) +
                         "; every entry must be a finite number of magnitude at most " +
-                        Num(kMaxMagnitude) + "; the plan is damaged: solve again");
+                        std::string(kMaxMagnitudeText) + "; the plan is damaged: solve again");
       }
     }
   }
@@ -60,7 +60,7 @@ void CheckSolutionNumbers(const Solution& s, const std::string& source, Solution
   if (!(std::isfinite(s.h) && s.h > 0.0 && s.h * (s.N - 1) <= kMaxMagnitude)) {
     check.Fail("h", "is " + (std::isnan(s.h) ? std::string("null or NaN") : Num(s.h)) +
                         "; the time step must be a finite number > 0 with (N - 1) h at most " +
-                        Num(kMaxMagnitude) + " s; the plan is damaged: solve again");
+                        std::string(kMaxMagnitudeText) + " s; the plan is damaged: solve again");
   }
   check.Check(s.x, "x", "knot", s.state_names);
   check.Check(s.u, "u", "interval", s.input_names);

@@ -403,10 +403,19 @@ class Checker {
     e->hessian_ok = robot_.Hessian(x, u, w, e->hf.data(), e->hjac.data(), e->hess.data());
     bool ok = true;
     if (!e->dynamics_ok || !AllFinite(e->f)) {
-      Problem("Dynamics() " +
-              std::string(e->dynamics_ok ? "returned a non-finite xdot " + Vector(e->f.data(), nx_)
-                                         : "returned false") +
-              where);
+      // The SDK turns a non-finite xdot into `false`; the NaN or inf is still in xdot, so
+      // name the output rather than report a bare false.
+      std::string what = e->dynamics_ok ? "returned a non-finite xdot " + Vector(e->f.data(), nx_)
+                                        : "returned false";
+      for (int i = 0; i < nx_; ++i) {
+        if (!std::isfinite(e->f[i])) {
+          const std::string value = std::isnan(e->f[i]) ? "nan" : e->f[i] > 0 ? "inf" : "-inf";
+          what = "gave a non-finite output: " + namer_.Output(i) + " = " + value +
+                 " (NaN or inf in the dynamics: a sqrt, log or division outside its domain?)";
+          break;
+        }
+      }
+      Problem("Dynamics() " + what + where);
       ok = false;
     }
     if (!e->jacobian_ok || !AllFinite(e->jf) || !AllFinite(e->jac)) {
@@ -434,17 +443,20 @@ class Checker {
 
 // Checks `robot` at `samples` seeded random points, each also with w = 0 (see the top of this
 // file). The same seed gives the same points, so a failure can be reproduced.
+// `range` and `disturbance_range` set the sample box: x, u entries uniform in [-range, range],
+// w entries in [-disturbance_range, disturbance_range] (defaults: the test suite's box).
 inline PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples,
-                                                unsigned seed) {
+                                                unsigned seed,
+                                                double range = kPluginSampleRange,
+                                                double disturbance_range = kPluginDisturbanceRange) {
   PluginCheckReport report;
   report.robot = robot.Name();
   plugin_check_detail::Checker checker(robot, &report);
   if (!checker.CheckStructure()) return report;
   const int nx = checker.nx(), nu = checker.nu(), nw = checker.nw();
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> entry(-kPluginSampleRange, kPluginSampleRange);
-  std::uniform_real_distribution<double> disturbance(-kPluginDisturbanceRange,
-                                                     kPluginDisturbanceRange);
+  std::uniform_real_distribution<double> entry(-range, range);
+  std::uniform_real_distribution<double> disturbance(-disturbance_range, disturbance_range);
   for (int s = 0; s < samples; ++s) {
     std::vector<double> z(nx + nu + nw);
     for (int j = 0; j < nx + nu + nw; ++j) z[j] = j < nx + nu ? entry(rng) : disturbance(rng);

@@ -156,3 +156,34 @@ TEST(CheckPlugin, SameSeedSameReport) {
 
 }  // namespace
 }  // namespace dirtrel
+
+namespace dirtrel {
+namespace {
+
+const std::string kNanDynamics =
+    std::string(DIRTREL_TEST_PLUGIN_DIR) + "/dirtrel_robot_nan_dynamics.so";
+
+// Before: the SDK turned the NaN into `false`, and the report said only "returned false" and
+// then "Fix the derivative named above" although no derivative was wrong.
+TEST(CheckPlugin, NanInXdotIsNamedAndTheAdviceFitsIt) {
+  const RunResult r = RunCheck(kNanDynamics);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("Dynamics() gave a non-finite output: f[x] = nan"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("narrow the sample box with --range"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Fix the derivative named above"), std::string::npos) << r.output;
+}
+
+// x in [-0.4, 0.4] stays where sqrt(0.5 - x) is defined: the same plugin passes.
+TEST(CheckPlugin, TheSampleBoxIsSetByFlags) {
+  const RunResult r = RunCheck(kNanDynamics + " --range=0.4 --disturbance_range=0.1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("x, u entries in [-0.4, 0.4], w entries in [-0.1, 0.1]"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(RunCheck(kNanDynamics + " --range=0").exit_code, 2);
+  EXPECT_EQ(RunCheck(kNanDynamics + " --range=nan").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace dirtrel

@@ -11,6 +11,7 @@
 //
 // Exit codes: 0 every plugin passed; 1 a check failed; 2 bad input (no file given, a file that
 // is missing or not a robot plugin, a bad flag).
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@
 DEFINE_int32(samples, 25,
              "Random sample points (x, u, w); each is also checked at w = 0. Must be positive.");
 DEFINE_uint32(seed, 20240611, "Seed of the sample points: the same seed, the same points.");
+DEFINE_double(range, dirtrel::testing::kPluginSampleRange,
+              "Sample box: x and u entries uniform in [-range, range]. Must be finite, > 0.");
+DEFINE_double(disturbance_range, dirtrel::testing::kPluginDisturbanceRange,
+              "Sample box: w entries uniform in [-range, range]. Must be finite, >= 0.");
 
 namespace {
 
@@ -36,7 +41,7 @@ constexpr int kExitBadInput = 2;
 constexpr const char* kUsage =
     "checks robot plugins: dimensions and names, finite values, first and second derivatives\n"
     "against central differences (the test suite's check)\n"
-    "  dirtrel_check_plugin PATH... [--samples=N] [--seed=S]\n"
+    "  dirtrel_check_plugin PATH... [--samples=N] [--seed=S] [--range=R] [--disturbance_range=R]\n"
     "exit codes: 0 pass, 1 a check failed, 2 bad input (missing file, not a plugin, bad flag)";
 
 std::string Join(const std::vector<std::string>& items) {
@@ -74,13 +79,13 @@ int CheckOne(const std::string& path) {
   }
 
   const dirtrel::testing::PluginCheckReport report =
-      dirtrel::testing::CheckPluginDerivatives(r, FLAGS_samples, FLAGS_seed);
+      dirtrel::testing::CheckPluginDerivatives(r, FLAGS_samples, FLAGS_seed, FLAGS_range,
+                                               FLAGS_disturbance_range);
   std::printf(
       "  sample points  %d: %d random (x, u, w) with seed %u, each also at w = 0;\n"
       "                 x, u entries in [-%g, %g], w entries in [-%g, %g]\n",
-      report.points, FLAGS_samples, FLAGS_seed, dirtrel::testing::kPluginSampleRange,
-      dirtrel::testing::kPluginSampleRange, dirtrel::testing::kPluginDisturbanceRange,
-      dirtrel::testing::kPluginDisturbanceRange);
+      report.points, FLAGS_samples, FLAGS_seed, FLAGS_range, FLAGS_range, FLAGS_disturbance_range,
+      FLAGS_disturbance_range);
   std::printf("\n  %-38s %11s %11s   %s\n", "check", "worst error", "tolerance", "result");
   const int structure = report.structure_problems;
   const int evaluation = static_cast<int>(report.problems.size()) - structure;
@@ -119,10 +124,23 @@ int CheckOne(const std::string& path) {
   for (const Failed& f : failed) {
     if (f.failed) std::printf("  worst %s error: %s\n", f.check, f.worst.c_str());
   }
-  std::printf(
-      "FAIL: %s (%s). Fix the derivative named above (or delete the analytic Jacobian/Hessian "
-      "and let the SDK derive it with Jets), rebuild, and run this check again.\n\n",
-      r.Name().c_str(), path.c_str());
+  // The advice follows what failed: structure, evaluation (false or NaN/inf), or derivatives.
+  const bool derivatives_failed = !report.consistency_ok() || !report.jacobian_ok() ||
+                                  !report.hessian_ok() || !report.symmetry_ok();
+  std::string advice;
+  if (structure > 0) {
+    advice = "Fix the dimensions and names reported above (kNx, kNu, kNw, kNq and the name lists)";
+  } else if (evaluation > 0 && !derivatives_failed) {
+    advice = "Fix Dynamics() where it returns false or NaN/inf (the points above), or, if those "
+             "points lie outside where the robot is used, narrow the sample box with --range and "
+             "--disturbance_range";
+  } else {
+    advice = "Fix the derivative named above (or delete the analytic Jacobian/Hessian and let "
+             "the SDK derive it with Jets)";
+    if (evaluation > 0) advice += ", and Dynamics() where it returns false or NaN/inf (above)";
+  }
+  std::printf("FAIL: %s (%s). %s, rebuild, and run this check again.\n\n", r.Name().c_str(),
+              path.c_str(), advice.c_str());
   return kExitFail;
 }
 
@@ -148,7 +166,9 @@ bool ParseArguments(int argc, char** argv, std::vector<std::string>* paths, bool
       return false;
     }
     if (gflags::SetCommandLineOption(name.c_str(), flag.substr(eq + 1).c_str()).empty()) {
-      std::fprintf(stderr, "error: unknown flag or bad value '%s'. Flags: --samples=N, --seed=S\n",
+      std::fprintf(stderr,
+                   "error: unknown flag or bad value '%s'. Flags: --samples=N, --seed=S, "
+                   "--range=R, --disturbance_range=R\n",
                    arg.c_str());
       return false;
     }
@@ -164,8 +184,11 @@ int main(int argc, char** argv) {
   bool help = false;
   if (!ParseArguments(argc, argv, &paths, &help)) return kExitBadInput;
   if (help) {
-    std::printf("%s\n  --samples=N  %s (default 25)\n  --seed=S     %s (default 20240611)\n",
-                kUsage, "random sample points, each also at w = 0", "seed of the sample points");
+    std::printf("%s\n  --samples=N  %s (default 25)\n  --seed=S     %s (default 20240611)\n"
+                "  --range=R    %s (default %g)\n  --disturbance_range=R  %s (default %g)\n",
+                kUsage, "random sample points, each also at w = 0", "seed of the sample points",
+                "x, u entries in [-R, R]", dirtrel::testing::kPluginSampleRange,
+                "w entries in [-R, R]", dirtrel::testing::kPluginDisturbanceRange);
     return kExitPass;
   }
   if (paths.empty()) {
@@ -174,6 +197,12 @@ int main(int argc, char** argv) {
   }
   if (FLAGS_samples <= 0) {
     std::fprintf(stderr, "error: --samples=%d must be positive\n", FLAGS_samples);
+    return kExitBadInput;
+  }
+  if (!std::isfinite(FLAGS_range) || !(FLAGS_range > 0.0) ||
+      !std::isfinite(FLAGS_disturbance_range) || !(FLAGS_disturbance_range >= 0.0)) {
+    std::fprintf(stderr, "error: --range=%g must be finite and > 0, --disturbance_range=%g finite "
+                 "and >= 0\n", FLAGS_range, FLAGS_disturbance_range);
     return kExitBadInput;
   }
   int exit_code = kExitPass;

@@ -193,6 +193,7 @@ class ProblemChecker {
     CheckRobust();
     CheckInitialGuess();
     CheckSolverSettings();
+    CheckSimulation();
   }
 
  private:
@@ -496,6 +497,29 @@ class ProblemChecker {
                                          Num(t.min_duration) + ", " + Num(t.max_duration) +
                                          "] s; give a duration inside them, or 0 for the "
                                          "middle");
+    }
+  }
+
+  void CheckSimulation() const {
+    const SimulationSpec& sim = problem_.simulation;
+    if (!sim.defined) return;
+    if (sim.goal_tolerance.size() != nx_) {
+      Fail("simulation.goal_tolerance",
+           "has " + Entries(sim.goal_tolerance.size()) + ", but " + Describe(StateSpace()) +
+               "; give one tolerance per state (.inf where a state is not judged)");
+    }
+    for (int j = 0; j < nx_; ++j) {
+      if (!(sim.goal_tolerance[j] > 0.0)) {
+        Fail("simulation.goal_tolerance", EntryName(StateSpace(), j) + " is " +
+                                              Num(sim.goal_tolerance[j]) +
+                                              "; a tolerance must be > 0 (.inf: not judged)");
+      }
+    }
+    for (int a : sim.angle_states) {
+      if (a < 0 || a >= nx_) {
+        Fail("simulation.angle_states", "state index " + std::to_string(a) +
+                                            " is out of range: " + Describe(StateSpace()));
+      }
     }
   }
 

@@ -134,6 +134,15 @@ struct SolverSettings {
   InnerSolver dirtrel_inner_solver = InnerSolver::kAuto;
 };
 
+// How dirtrel_simulate judges a closed-loop run of this problem's plan (the `simulation`
+// section): the final state within goal_tolerance[j] of goal[j] for every state j (.inf: not
+// judged), angle_states compared modulo 2 pi. Not defined: the simulator's own default.
+struct SimulationSpec {
+  bool defined = false;
+  Eigen::VectorXd goal_tolerance;  // nx, state units
+  std::vector<int> angle_states;
+};
+
 struct Problem {
   std::string source;  // the file it came from, for messages
   std::string robot;
@@ -159,6 +168,7 @@ struct Problem {
   RobustSpec robust;
   InitialGuess initial_guess;
   SolverSettings solver;
+  SimulationSpec simulation;
 };
 
 }  // namespace dirtrel

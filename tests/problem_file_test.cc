@@ -612,5 +612,27 @@ TEST(ProblemValidationTest, WithoutLinesTheMessageStillNamesFileAndField) {
       << message;
 }
 
+// The simulation section (SimulationSpec): parsed, and checked against the robot.
+TEST(ProblemFileTest, SimulationSectionGivesThePerStateVerdict) {
+  const ProblemFile file = ParseProblemYaml(
+      std::string(kMinimal) + "simulation: {goal_tolerance: [0.1, .inf], angle_states: [0]}\n",
+      "inline.yaml");
+  ASSERT_TRUE(file.problem.simulation.defined);
+  ASSERT_EQ(file.problem.simulation.goal_tolerance.size(), 2);
+  EXPECT_EQ(file.problem.simulation.goal_tolerance[0], 0.1);
+  EXPECT_TRUE(std::isinf(file.problem.simulation.goal_tolerance[1]));
+  EXPECT_EQ(file.problem.simulation.angle_states, std::vector<int>{0});
+  EXPECT_NO_THROW(ParseAndValidatePendulum(std::string(kMinimal) +
+                                           "simulation: {goal_tolerance: [0.1, 1]}\n"));
+  try {
+    ParseAndValidatePendulum(std::string(kMinimal) + "simulation: {goal_tolerance: [0.1]}\n");
+    FAIL() << "one tolerance for two states was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'simulation.goal_tolerance': has 1 entry"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace dirtrel

@@ -102,5 +102,31 @@ TEST(SuccessCriterionTest, StatesByNameOrIndexAndBadIndices) {
   EXPECT_THROW(Judge(c, Vec({0, 0}), Vec({0})), InputError) << "goal of the wrong size";
 }
 
+// Per-state mode (a problem's simulation.goal_tolerance): every state is judged against its own
+// tolerance, angles modulo 2 pi, .inf not judged; before, only states named theta and
+// thetadot could decide, so a robot without them had no default verdict.
+TEST(SuccessCriterionTest, PerStateToleranceFromTheProblem) {
+  SuccessCriterion c;
+  c.goal_tolerance = Vec({0.1, std::numeric_limits<double>::infinity(), 0.5});
+  c.angle_states = {0};
+  const Eigen::VectorXd goal = Vec({M_PI, 0.0, 1.0});
+  // Angle 3 pi = pi modulo 2 pi; state 1 is far off but not judged; state 2 within 0.5.
+  const Verdict ok = Judge(c, Vec({3 * M_PI, 100.0, 1.4}), goal);
+  EXPECT_TRUE(ok.success) << ok.reason;
+  EXPECT_EQ(ok.worst_state, 2);                       // 0.4 / 0.5 beats 0 / 0.1
+  EXPECT_NEAR(ok.worst_state_error, 0.4, 1e-12);     // one subtraction: rounding only
+  const Verdict off = Judge(c, Vec({M_PI + 0.2, 0.0, 1.0}), goal);
+  EXPECT_FALSE(off.success);
+  EXPECT_EQ(off.worst_state, 0);
+  EXPECT_NE(off.reason.find("final state 0 is 0.2 from the goal > tolerance 0.1"),
+            std::string::npos)
+      << off.reason;
+  EXPECT_FALSE(Judge(c, Vec({M_PI, 0.0, NAN}), goal).success) << "a NaN state fails";
+  c.goal_tolerance = Vec({INFINITY, INFINITY, INFINITY});
+  EXPECT_THROW(Judge(c, goal, goal), InputError) << "nothing judged";
+  c.goal_tolerance = Vec({0.1, 0.1});
+  EXPECT_THROW(Judge(c, goal, goal), InputError) << "one tolerance per state";
+}
+
 }  // namespace
 }  // namespace dirtrel

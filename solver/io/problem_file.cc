@@ -581,6 +581,28 @@ void ParseRobust(Reader* reader, const YAML::Node& node, Problem* problem) {
   }
 }
 
+// simulation: {goal_tolerance: [0.1, 1.0], angle_states: [0]} (SimulationSpec).
+void ParseSimulation(Reader* reader, const YAML::Node& node, SimulationSpec* spec) {
+  Section section(reader, node, "simulation", {"goal_tolerance", "angle_states"},
+                  "{goal_tolerance: [0.1, 1.0], angle_states: [0]}");
+  spec->defined = true;
+  spec->goal_tolerance =
+      reader->Vector(section.Require("goal_tolerance",
+                                     "goal_tolerance: [0.1, 1.0] (one per state, .inf: not judged)"),
+                     section.Field("goal_tolerance"));
+  if (section.Has("angle_states")) {
+    const Eigen::VectorXd v =
+        reader->Vector(section.Get("angle_states"), section.Field("angle_states"));
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (v[i] != std::floor(v[i])) {
+        reader->FailField(section.Get("angle_states"), section.Field("angle_states"),
+                          "entry " + std::to_string(i) + " is not a state index (0, 1, ...)");
+      }
+      spec->angle_states.push_back(static_cast<int>(v[i]));
+    }
+  }
+}
+
 void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings* settings) {
   Section section(
       reader, node, "solver",
@@ -633,7 +655,8 @@ Problem ParseProblem(Reader* reader, const YAML::Node& root) {
   }
   Section top(reader, root, "",
               {"robot", "parameters", "method", "integrator", "knots", "time", "x0", "goal",
-               "constraints", "costs", "lqr", "robust", "initial_guess", "solver"},
+               "constraints", "costs", "lqr", "robust", "initial_guess", "solver",
+               "simulation"},
               "");
   Problem problem;
   problem.source = reader->source();
@@ -673,6 +696,7 @@ Problem ParseProblem(Reader* reader, const YAML::Node& root) {
     }
   }
   if (top.Has("solver")) ParseSolverSettings(reader, top.Get("solver"), &problem.solver);
+  if (top.Has("simulation")) ParseSimulation(reader, top.Get("simulation"), &problem.simulation);
   return problem;
 }
 

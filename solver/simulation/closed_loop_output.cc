@@ -68,6 +68,10 @@ std::string ClosedLoopJson(const ClosedLoopRecord& record) {
   w.Key("rate_states").Numbers(IntsAsDoubles(record.criterion.rate_states));
   w.Key("angle_tolerance").Number(record.criterion.angle_tolerance);
   w.Key("rate_tolerance").Number(record.criterion.rate_tolerance);
+  if (record.criterion.goal_tolerance.size() > 0) {  // per state (null: not judged)
+    const Eigen::VectorXd& g = record.criterion.goal_tolerance;
+    w.Key("goal_tolerance").Numbers({g.data(), g.data() + g.size()});
+  }
   w.EndObject();
   w.Key("goal").Numbers({record.goal.data(), record.goal.data() + record.goal.size()});
   w.Key("verdict").BeginObject(JsonWriter::Layout::kInline);
@@ -75,6 +79,10 @@ std::string ClosedLoopJson(const ClosedLoopRecord& record) {
   w.Key("angle_error").Number(record.verdict.angle_error);
   w.Key("rate_error").Number(record.verdict.rate_error);
   w.Key("reason").String(record.verdict.reason);
+  if (record.criterion.goal_tolerance.size() > 0) {
+    w.Key("worst_state").Int(record.verdict.worst_state);
+    w.Key("worst_state_error").Number(record.verdict.worst_state_error);
+  }
   if (record.verdict.path_checked) {  // null: nothing of that kind to check
     w.Key("worst_bound_excess").Number(record.verdict.worst_bound_excess);
     w.Key("min_obstacle_clearance").Number(record.verdict.min_obstacle_clearance);

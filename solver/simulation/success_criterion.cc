@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "solver/error.h"
@@ -41,6 +42,32 @@ SuccessCriterion DefaultSuccessCriterion(const std::vector<std::string>& state_n
 }
 
 void CheckCriterion(const SuccessCriterion& criterion, int nx) {
+  if (criterion.goal_tolerance.size() > 0) {
+    if (criterion.goal_tolerance.size() != nx) {
+      throw InputError("success criterion: simulation.goal_tolerance has " +
+                       std::to_string(criterion.goal_tolerance.size()) + " entries, but nx = " +
+                       std::to_string(nx) + "; give one tolerance per state");
+    }
+    bool judged = false;
+    for (int j = 0; j < nx; ++j) {
+      if (!(criterion.goal_tolerance[j] > 0.0)) {
+        throw InputError("success criterion: simulation.goal_tolerance entry " +
+                         std::to_string(j) + " must be > 0 (.inf: not judged)");
+      }
+      judged = judged || std::isfinite(criterion.goal_tolerance[j]);
+    }
+    if (!judged) {
+      throw InputError("success criterion: every simulation.goal_tolerance is .inf, so no "
+                       "state is judged; give a finite tolerance for at least one state");
+    }
+    for (int a : criterion.angle_states) {
+      if (a < 0 || a >= nx) {
+        throw InputError("success criterion: angle state " + std::to_string(a) +
+                         " is out of range (nx = " + std::to_string(nx) + ")");
+      }
+    }
+    return;
+  }
   if (criterion.angle_states.empty() && criterion.rate_states.empty()) {
     throw InputError("success criterion: no state is judged; give --angle_state or --rate_state");
   }
@@ -65,6 +92,35 @@ Verdict Judge(const SuccessCriterion& criterion, const Eigen::VectorXd& x_final,
   }
   CheckCriterion(criterion, static_cast<int>(goal.size()));
   Verdict v;
+  if (criterion.goal_tolerance.size() > 0) {
+    double worst_ratio = -1.0;
+    for (int j = 0; j < goal.size(); ++j) {
+      const double tolerance = criterion.goal_tolerance[j];
+      if (!std::isfinite(tolerance)) continue;
+      const bool angle = std::find(criterion.angle_states.begin(), criterion.angle_states.end(),
+                                   j) != criterion.angle_states.end();
+      const double d = x_final[j] - goal[j];
+      const double e = std::abs(angle ? WrapAngle(d) : d);
+      const double ratio = std::isnan(e) ? std::numeric_limits<double>::infinity() : e / tolerance;
+      if (ratio > worst_ratio) {
+        worst_ratio = ratio;
+        v.worst_state = j;
+        v.worst_state_error = e;
+      }
+    }
+    std::ostringstream reason;
+    if (diverged || !x_final.allFinite()) {
+      reason << "the simulation diverged";
+    } else if (worst_ratio > 1.0) {
+      reason << "final state " << v.worst_state << " is " << v.worst_state_error
+             << " from the goal > tolerance " << criterion.goal_tolerance[v.worst_state];
+    } else {
+      v.success = true;
+      reason << "every state within its tolerance";
+    }
+    v.reason = reason.str();
+    return v;
+  }
   for (int a : criterion.angle_states) {
     const double e = std::abs(WrapAngle(x_final[a] - goal[a]));
     v.angle_error = std::isnan(e) ? e : std::max(v.angle_error, e);

@@ -34,6 +34,11 @@ struct SuccessCriterion {
   std::vector<int> rate_states;   // compared directly
   double angle_tolerance = 0.1;   // rad
   double rate_tolerance = 1.0;    // rad/s (state units per second)
+  // Per-state mode (a problem file's `simulation` section, SimulationSpec): when not empty
+  // (nx entries), state j succeeds when |x_j(T) - goal_j| <= goal_tolerance[j] (wrapped for
+  // the angle_states; .inf: not judged), and rate_states and the two tolerances above are not
+  // used. It fits every robot, not only one with states named theta and thetadot.
+  Eigen::VectorXd goal_tolerance;
 };
 
 // The verdict on one run.
@@ -45,6 +50,9 @@ struct Verdict {
   // The problem's constraints along the whole closed-loop path (path_constraints.h), when a
   // problem was given: the worst bound excess (0: none) and the smallest obstacle clearance
   // (infinity: no obstacle); a violation fails the run.
+  // Per-state mode: the state with the largest error relative to its tolerance, and that error.
+  int worst_state = -1;
+  double worst_state_error = 0.0;
   bool path_checked = false;
   double worst_bound_excess = 0.0;
   double min_obstacle_clearance = std::numeric_limits<double>::infinity();

@@ -154,6 +154,9 @@ struct Settings {
   // --problem's state and input bounds and obstacles, checked on every substep of every run.
   bool check_path = false;
   dirtrel::PathConstraints path;
+  // --problem's `simulation` section: the per-state verdict (unless --angle_state or
+  // --rate_state is given).
+  dirtrel::SimulationSpec simulation;
 };
 
 // A run's outcome.
@@ -225,6 +228,19 @@ std::vector<int> ParseStates(const std::string& flag, const char* flag_name,
 std::string CriterionText(const Case& c) {
   std::string text;
   const auto& names = c.plan.state_names;
+  if (c.criterion.goal_tolerance.size() > 0) {  // per state, from the problem file
+    for (int j = 0; j < c.criterion.goal_tolerance.size(); ++j) {
+      if (!std::isfinite(c.criterion.goal_tolerance[j])) continue;
+      const bool angle = std::find(c.criterion.angle_states.begin(),
+                                   c.criterion.angle_states.end(), j) !=
+                         c.criterion.angle_states.end();
+      const std::string name = j < static_cast<int>(names.size()) ? names[j] : std::to_string(j);
+      text += (text.empty() ? "" : ", ") + std::string(angle ? "|wrap(" : "|") + name + " - " +
+              Format(c.goal[j], "%.4g") + (angle ? ")" : "") + "| <= " +
+              Format(c.criterion.goal_tolerance[j]);
+    }
+    return text + " at T (" + FLAGS_problem + ", simulation.goal_tolerance)";
+  }
   for (int a : c.criterion.angle_states) {
     text += (text.empty() ? "" : ", ") + std::string("|wrap(") + names[a] + " - " +
             Format(c.goal[a], "%.4g") + ")| <= " + Format(c.criterion.angle_tolerance) + " rad";
@@ -237,6 +253,17 @@ std::string CriterionText(const Case& c) {
 }
 
 std::string VerdictLine(const Case& c, const Trial& t) {
+  if (c.criterion.goal_tolerance.size() > 0) {
+    const int j = t.verdict.worst_state;
+    const std::string name = j >= 0 && j < static_cast<int>(c.plan.state_names.size())
+                                 ? c.plan.state_names[j]
+                                 : std::to_string(j);
+    std::string line = c.label + ": " + (t.verdict.success ? "SUCCESS" : "FAILURE") +
+                       " (largest final error, relative to its tolerance: " + name + " " +
+                       Format(t.verdict.worst_state_error, "%.4g") + "; " + t.verdict.reason + ")";
+    if (t.run.diverged) line += " [" + t.run.message + "]";
+    return line;
+  }
   std::string line = c.label + ": " + (t.verdict.success ? "SUCCESS" : "FAILURE") +
                      " (final angle error " + Format(t.verdict.angle_error, "%.4g") +
                      " rad, rate error " + Format(t.verdict.rate_error, "%.4g") + "; " +
@@ -298,16 +325,25 @@ std::vector<Case> LoadCases(const Settings& settings, const Eigen::VectorXd& pro
       throw InputError("the goal has " + std::to_string(c.goal.size()) + " entries; " + c.path +
                        " has nx = " + std::to_string(c.plan.nx));
     }
-    c.criterion.angle_states =
-        ParseStates(FLAGS_angle_state, "angle_state", "theta", c.plan.state_names);
-    c.criterion.rate_states =
-        ParseStates(FLAGS_rate_state, "rate_state", "thetadot", c.plan.state_names);
+    const bool states_flagged = !FLAGS_angle_state.empty() || !FLAGS_rate_state.empty();
+    if (settings.simulation.defined && !states_flagged) {
+      // The problem says how to judge: every state against its tolerance.
+      c.criterion.goal_tolerance = settings.simulation.goal_tolerance;
+      c.criterion.angle_states = settings.simulation.angle_states;
+    } else {
+      c.criterion.angle_states =
+          ParseStates(FLAGS_angle_state, "angle_state", "theta", c.plan.state_names);
+      c.criterion.rate_states =
+          ParseStates(FLAGS_rate_state, "rate_state", "thetadot", c.plan.state_names);
+    }
     c.criterion.angle_tolerance = FLAGS_angle_tolerance;
     c.criterion.rate_tolerance = FLAGS_rate_tolerance;
-    if (c.criterion.angle_states.empty() && c.criterion.rate_states.empty()) {
+    if (c.criterion.goal_tolerance.size() == 0 && c.criterion.angle_states.empty() &&
+        c.criterion.rate_states.empty()) {
       throw InputError(c.path + ": robot '" + c.plan.robot +
                        "' has no states named theta / thetadot; say which states decide success "
-                       "with --angle_state and --rate_state");
+                       "with --angle_state and --rate_state, or give the problem a section "
+                       "simulation: {goal_tolerance: [one per state]}");
     }
     dirtrel::CheckCriterion(c.criterion, c.plan.nx);
     cases.push_back(std::move(c));
@@ -628,6 +664,7 @@ int Run() {
     problem_robot = file.problem.robot;
     settings.check_path = true;
     settings.path = dirtrel::PathConstraintsOf(file.problem);
+    settings.simulation = file.problem.simulation;
   }
   if (!FLAGS_u_lower.empty()) settings.u_lower = ParseVector(FLAGS_u_lower, "--u_lower");
   if (!FLAGS_u_upper.empty()) settings.u_upper = ParseVector(FLAGS_u_upper, "--u_upper");

@@ -210,6 +210,7 @@ class ProblemChecker {
     CheckRobust();
     CheckInitialGuess();
     CheckSolverSettings();
+    CheckSimulation();
   }
 
  private:
@@ -251,7 +252,7 @@ class ProblemChecker {
                (m.cols() == 1 ? "entry " + std::to_string(i)
                               : "entry (" + std::to_string(i) + "," + std::to_string(j) + ")") +
                    " is " + Num(m(i, j)) + "; entries are limited to magnitude " +
-                   Num(kMaxMagnitude) + " (README, \"Input limits\"): rescale the units");
+                   std::string(kMaxMagnitudeText) + " (README, \"Input limits\"): rescale the units");
         }
       }
     }
@@ -336,7 +337,7 @@ class ProblemChecker {
     }
     if (t.max_duration > kMaxMagnitude) {
       Fail(max_field, "is " + Num(t.max_duration) + " s, more than the limit of " +
-                          Num(kMaxMagnitude) + " s (README, \"Input limits\")");
+                          std::string(kMaxMagnitudeText) + " s (README, \"Input limits\")");
     }
     if (!(t.min_duration > 0.0)) {
       Fail(min_field, "is " + Num(t.min_duration) +
@@ -378,7 +379,7 @@ class ProblemChecker {
       for (const auto& [value, side] : {std::make_pair(lo, ".lower"), std::make_pair(hi, ".upper")}) {
         if (std::isfinite(value) && std::abs(value) > kMaxMagnitude) {
           Fail(field + side, EntryName(space, i) + " is " + Num(value) +
-                                 "; a finite bound is limited to magnitude " + Num(kMaxMagnitude) +
+                                 "; a finite bound is limited to magnitude " + std::string(kMaxMagnitudeText) +
                                  " (README, \"Input limits\"): write .inf or -.inf for no bound");
         }
       }
@@ -409,7 +410,7 @@ class ProblemChecker {
         Fail(field + ".center", "must be two finite numbers");
       }
       if (std::abs(o.cx) > kMaxMagnitude || std::abs(o.cy) > kMaxMagnitude) {
-        Fail(field + ".center", "is limited to magnitude " + Num(kMaxMagnitude) +
+        Fail(field + ".center", "is limited to magnitude " + std::string(kMaxMagnitudeText) +
                                     " per coordinate (README, \"Input limits\")");
       }
       if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
@@ -513,6 +514,29 @@ class ProblemChecker {
                                          Num(t.min_duration) + ", " + Num(t.max_duration) +
                                          "] s; give a duration inside them, or 0 for the "
                                          "middle");
+    }
+  }
+
+  void CheckSimulation() const {
+    const SimulationSpec& sim = problem_.simulation;
+    if (!sim.defined) return;
+    if (sim.goal_tolerance.size() != nx_) {
+      Fail("simulation.goal_tolerance",
+           "has " + Entries(sim.goal_tolerance.size()) + ", but " + Describe(StateSpace()) +
+               "; give one tolerance per state (.inf where a state is not judged)");
+    }
+    for (int j = 0; j < nx_; ++j) {
+      if (!(sim.goal_tolerance[j] > 0.0)) {
+        Fail("simulation.goal_tolerance", EntryName(StateSpace(), j) + " is " +
+                                              Num(sim.goal_tolerance[j]) +
+                                              "; a tolerance must be > 0 (.inf: not judged)");
+      }
+    }
+    for (int a : sim.angle_states) {
+      if (a < 0 || a >= nx_) {
+        Fail("simulation.angle_states", "state index " + std::to_string(a) +
+                                            " is out of range: " + Describe(StateSpace()));
+      }
     }
   }
 

@@ -30,6 +30,9 @@ struct OuterIterationRecord {
   // ("dynamics defect, interval 12 at [x_12]"), empty when there were none.
   long long failed_evaluations = 0;
   std::string last_failed_evaluation;
+  // First-order optimality at the end of the iteration: the scaled stationarity of
+  // constraints/kkt_residual.h; NaN where it is not measured (the lifted projected solver).
+  double stationarity = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Solution {
@@ -54,6 +57,10 @@ struct Solution {
 
   double max_defect = 0.0;    // max_i ||x_{i+1} - f_h(x_i, u_i, 0)||_inf, state units
   double max_violation = 0.0; // max violation of every constraint, as the solver measures it
+  // The KKT residual at the result (constraints/kkt_residual.h): scaled stationarity and
+  // complementarity; NaN where not measured.
+  double kkt_stationarity = std::numeric_limits<double>::quiet_NaN();
+  double kkt_complementarity = std::numeric_limits<double>::quiet_NaN();
   bool converged = false;
   std::string status;         // "converged", "max_iterations", "stalled" (auto: an earlier
                               // run that stalled ended best), "infeasible", "interrupted",

@@ -276,6 +276,10 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   s.u = vars.InputMatrix();
   s.max_defect = MaxDynamicsDefect(problem, *robot, vars);
   s.max_violation = r.violation.max();
+  if (r.kkt.measured) {
+    s.kkt_stationarity = r.kkt.stationarity;
+    s.kkt_complementarity = r.kkt.complementarity;
+  }
   s.converged = r.converged;
   s.status = r.status;
   s.outer_iterations = r.outer_iterations;

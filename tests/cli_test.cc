@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "solver/io/solution_json.h"
@@ -24,7 +26,7 @@ std::string BadFile(const std::string& name) {
 }
 
 std::string TempDir(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_cli_" + name;
+  return ::testing::TempDir() + "dirtrel_cli_" + std::to_string(getpid()) + "_" + name;
 }
 
 // Each bad problem file: exit code 2 and a message naming the file and what is wrong.

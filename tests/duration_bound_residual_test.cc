@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "solver/io/solution_json.h"
@@ -66,7 +68,8 @@ std::string WithoutInputBounds(const std::string& problem, const std::string& na
   if (at != std::string::npos) {
     yaml.replace(at, yaml.find('\n', at) - at, "  input_bounds: {lower: [-.inf], upper: [.inf]}");
   }
-  const std::string path = ::testing::TempDir() + "dirtrel_duration_" + name + ".yaml";
+  const std::string path = ::testing::TempDir() + "dirtrel_duration_" +
+                           std::to_string(getpid()) + "_" + name + ".yaml";
   std::ofstream(path) << yaml;
   return path;
 }
@@ -83,7 +86,8 @@ TEST(DurationBoundResidual, MinimumTimeWithoutInputBoundsReachesTheLowerBound) {
                {"double_integrator.yaml", 0.5, nullptr}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.problem);
-    const std::string out = ::testing::TempDir() + "dirtrel_duration_out_" + c.problem;
+    const std::string out = ::testing::TempDir() + "dirtrel_duration_out_" +
+                            std::to_string(getpid()) + "_" + c.problem;
     const testing::RunResult r = testing::RunCommand(
         testing::Tool("dirtrel_solve") + " --problem=" + WithoutInputBounds(c.problem, "a") +
         " --noplot --out=" + out + " 2>&1");

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "plugins/loader.h"
@@ -22,7 +24,9 @@ namespace {
 const std::string kPluginDir = DIRTREL_PLUGIN_DIR;
 const std::string kTestPluginDir = DIRTREL_TEST_PLUGIN_DIR;
 
-std::string TempPath(const std::string& name) { return ::testing::TempDir() + "dirtrel_elf_" + name; }
+std::string TempPath(const std::string& name) {
+  return ::testing::TempDir() + "dirtrel_elf_" + std::to_string(getpid()) + "_" + name;
+}
 
 void Copy(const std::string& from, const std::string& to) {
   std::ifstream in(from, std::ios::binary);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "solver/io/solution_json.h"
@@ -24,7 +26,7 @@ std::string ReadAll(const std::string& path) {
 }
 
 std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_infeasible_" + name;
+  return ::testing::TempDir() + "dirtrel_infeasible_" + std::to_string(getpid()) + "_" + name;
 }
 
 // `problem` (a shipped file) with `from` replaced by `to`.

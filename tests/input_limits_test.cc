@@ -28,7 +28,7 @@ RunResult RunTool(const std::string& tool, const std::string& args) {
 std::string Pendulum() { return std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml"; }
 
 std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_limits_" + name;
+  return ::testing::TempDir() + "dirtrel_limits_" + std::to_string(getpid()) + "_" + name;
 }
 
 std::string ReadAll(const std::string& path) {

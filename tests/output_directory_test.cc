@@ -20,7 +20,8 @@ namespace dirtrel {
 namespace {
 
 std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "dirtrel_outdir_" + name;
+  const std::string dir =
+      ::testing::TempDir() + "dirtrel_outdir_" + std::to_string(getpid()) + "_" + name;
   std::system(("rm -rf '" + dir + "'").c_str());
   return dir;
 }

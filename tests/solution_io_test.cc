@@ -314,6 +314,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "inner_solver_stages",
                                           "formulation",
                                           "formulation_requested",
+                                          "kkt",
                                           "failed_evaluations",
                                           "history"};
   EXPECT_EQ(keys, expected);
@@ -330,7 +331,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
   EXPECT_EQ(history_keys,
             (std::set<std::string>{"iteration", "phase", "cost", "max_violation", "rho",
                                    "inner_iterations", "step_norm", "seconds",
-                                   "worst_constraint", "failed_evaluations"}));
+                                   "worst_constraint", "failed_evaluations", "stationarity"}));
 
   // Shapes as documented: K is (N-1) x nu x nx, P is N x nx x nx; an empty matrix is [].
   EXPECT_EQ(root["K"].size(), 2u);

@@ -173,6 +173,10 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     record.seconds = elapsed();
     record.worst = v.worst;
     record.failed_evaluations = pp->failures().count() - failures_before;
+    {
+      const KktResidual kkt = MeasureKktResidual(pp);
+      if (kkt.measured) record.stationarity = kkt.stationarity;
+    }
     if (record.failed_evaluations > 0) record.last_failed_evaluation = pp->failures().Last();
     result.history.push_back(record);
     if (on_iteration) on_iteration(record);
@@ -281,6 +285,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   if (result.status.empty()) result.status = "max_iterations";
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
+  result.kkt = MeasureKktResidual(pp);
   result.failed_evaluations = pp->failures().count();
   result.last_failed_evaluation = pp->failures().Last();
   if (result.status == "infeasible") result.unmet = pp->UnmetConstraints(options.tolerance);

@@ -31,6 +31,7 @@
 
 #include <ceres/solver.h>
 
+#include "solver/constraints/kkt_residual.h"
 #include "solver/constraints/penalized_problem.h"
 #include "solver/problem.h"
 #include "solver/solution.h"
@@ -104,6 +105,7 @@ struct AugmentedLagrangianResult {
   long long failed_evaluations = 0;
   std::string last_failed_evaluation;
   double infeasible_rho_from = 0.0, infeasible_rho_to = 0.0;
+  KktResidual kkt;  // at the returned point
 };
 
 // The outer loop's order of iterates: the lower violation, where every violation at or below

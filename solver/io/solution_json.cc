@@ -90,6 +90,10 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
   w.Key("formulation").String(s.formulation);
   w.Key("formulation_requested").String(s.formulation_requested);
+  w.Key("kkt").BeginObject(Layout::kInline);
+  w.Key("stationarity").Number(s.kkt_stationarity);
+  w.Key("complementarity").Number(s.kkt_complementarity);
+  w.EndObject();
   w.Key("failed_evaluations").BeginObject(Layout::kInline);
   w.Key("count").Int(s.failed_evaluations);
   w.Key("last").String(s.last_failed_evaluation);
@@ -118,6 +122,7 @@ std::string SolutionToJson(const Solution& s) {
     w.Key("seconds").Number(r.seconds);
     w.Key("worst_constraint").String(r.worst);
     w.Key("failed_evaluations").Int(r.failed_evaluations);
+    w.Key("stationarity").Number(r.stationarity);
     w.EndObject();
   }
   w.EndArray();
@@ -399,6 +404,9 @@ Solution ReadSolutionJson(const std::string& path) {
     }
     if (item.node.IsMap() && item.node["failed_evaluations"].IsDefined()) {  // optional, later
       r.failed_evaluations = in.Int(in.At(item, "failed_evaluations"));
+    }
+    if (item.node.IsMap() && item.node["stationarity"].IsDefined()) {  // optional, later
+      r.stationarity = in.Number(in.At(item, "stationarity"));
     }
     s.history.push_back(r);
   }

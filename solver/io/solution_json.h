@@ -23,8 +23,10 @@
 //     "inner_solver": "projected",          DIRTREL's inner solver ("" for DIRTRAN)
 //     "formulation": "reduced",             DIRTREL's formulation that ran ("" for DIRTRAN)
 //     "formulation_requested": "auto",      the one asked for ("" for DIRTRAN)
+//     "kkt": {"stationarity", "complementarity"},   first-order optimality at the result
+//                                           (constraints/kkt_residual.h; null: not measured)
 //     "history": [{"iteration", "phase", "cost", "max_violation", "rho",
-//                  "inner_iterations", "step_norm", "seconds"}, ...]
+//                  "inner_iterations", "step_norm", "seconds", "stationarity"}, ...]
 //   }
 //
 // Numbers are written with 17 significant digits and read back bit for bit. NaN (and

@@ -148,9 +148,9 @@ void ApplyFlags(dirtrel::Problem* p) {
 }
 
 void PrintIteration(const dirtrel::OuterIterationRecord& r) {
-  std::printf("%5d  %-20s  %13.6e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
-              r.phase.c_str(), r.cost, r.max_violation, r.rho, r.inner_iterations, r.step_norm,
-              r.seconds, r.worst.c_str());
+  std::printf("%5d  %-20s  %13.6e  %9.2e  %9.2e  %8.1e  %6d  %9.2e  %8.3fs  %s\n", r.iteration,
+              r.phase.c_str(), r.cost, r.max_violation, r.stationarity, r.rho,
+              r.inner_iterations, r.step_norm, r.seconds, r.worst.c_str());
   if (r.failed_evaluations > 0) {
     // Ceres rejects such trial steps silently; say how many and where the last one was.
     std::printf("       %lld failed evaluations (NaN/inf or false from a residual), last: %s\n",
@@ -300,8 +300,8 @@ int Run() {
               robot->NumDisturbances(), dirtrel::ToString(problem.method),
               dirtrel::ToString(problem.integrator), problem.knots, problem.time.min_duration,
               problem.time.max_duration);
-  std::printf("%5s  %-20s  %13s  %9s  %8s  %6s  %9s  %9s  %s\n", "outer", "phase", "cost",
-              "max viol", "rho/mu", "inner", "step", "time", "worst constraint");
+  std::printf("%5s  %-20s  %13s  %9s  %9s  %8s  %6s  %9s  %9s  %s\n", "outer", "phase", "cost",
+              "max viol", "kkt", "rho/mu", "inner", "step", "time", "worst constraint");
   dirtrel::InstallInterruptHandler();
   const dirtrel::Solution s = dirtrel::Solve(problem, robot, options, PrintIteration);
 
@@ -334,6 +334,8 @@ int Run() {
   if (problem.robust.defined) std::printf(", robust l_W %.6g", s.cost_robust);
   std::printf("), max defect %.2e, max violation %.2e, max |u| %.4g\n", s.max_defect,
               s.max_violation, max_abs_u);
+  std::printf("         first-order optimality: stationarity %.2e, complementarity %.2e\n",
+              s.kkt_stationarity, s.kkt_complementarity);
   if (s.failed_evaluations > 0) {
     std::printf("         %lld failed evaluations in all (failed_evaluations in %s), the last: %s\n",
                 s.failed_evaluations, json.c_str(), s.last_failed_evaluation.c_str());

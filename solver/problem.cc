@@ -13,6 +13,7 @@
 
 #include "solver/error.h"
 #include "solver/input_limits.h"
+#include "solver/io/format_number.h"
 #include "solver/problem_validation.h"
 
 namespace dirtrel {
@@ -138,12 +139,7 @@ bool ParseFormulation(const std::string& name, Formulation* out) {
 
 namespace {
 
-std::string Num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+std::string Num(double value) { return FormatNumber(value); }
 
 // "1 entry", "2 entries".
 std::string Entries(Eigen::Index n) { return std::to_string(n) + (n == 1 ? " entry" : " entries"); }

@@ -5,17 +5,13 @@
 #include <vector>
 
 #include "solver/error.h"
+#include "solver/io/format_number.h"
 #include "solver/input_limits.h"
 
 namespace dirtrel {
 namespace {
 
-std::string Num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+std::string Num(double value) { return FormatNumber(value); }
 
 class NumberChecker {
  public:

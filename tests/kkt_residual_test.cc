@@ -26,7 +26,8 @@ struct Solved {
 // DIRTRAN on the double integrator, solved in place; the problem keeps its multipliers.
 std::unique_ptr<Solved> SolveDoubleIntegrator() {
   auto s = std::make_unique<Solved>();
-  s->p = PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/double_integrator.yaml");
+  s->p =
+      PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/double_integrator.yaml");
   s->vars = LinearInitialGuess(s->p.problem, *s->p.robot);
   s->pp = std::make_unique<PenalizedProblem>();
   AddDirtranTerms(s->p.problem, s->p.robot, &s->vars, s->pp.get());

@@ -13,6 +13,8 @@
 // to 1e4 times their derivatives here (the paper rule's matrix square roots), so rounding is
 // the larger part: steps of 1e-6 and 1e-7 gave up to 1.7e-6 and 2e-5 on the cart-pole. A wrong
 // stage (tested below) gives errors of 1e-2 and more.
+#include "solver/reduced/reduced_funnel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -26,7 +28,6 @@
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
 #include "solver/prepare_problem.h"
-#include "solver/reduced/reduced_funnel.h"
 #include "tests/support/lifted_fixture.h"
 
 namespace dirtrel {
@@ -185,7 +186,8 @@ double Algorithm1(const Case& c, const ReducedFunnel& layout, const std::vector<
 Eigen::VectorXd CostRowsOnly(const ReducedFunnel& f, const Eigen::VectorXd& r) {
   Eigen::VectorXd w = Eigen::VectorXd::Zero(r.size());
   for (const auto& o : f.outputs()) {
-    if (o.kind == LiftedTermKind::kCost) w.segment(o.first_row, o.rows) = r.segment(o.first_row, o.rows);
+    if (o.kind == LiftedTermKind::kCost)
+      w.segment(o.first_row, o.rows) = r.segment(o.first_row, o.rows);
   }
   return w;
 }
@@ -247,10 +249,12 @@ TEST(ReducedFunnel, JacobianMatchesCentralDifferencesBothWays) {
     ReducedFunnel f(c.problem, c.robot, c.problem.knots);
     ASSERT_TRUE(f.Evaluate(c.y.data(), true));
     ReducedFunnel g(c.problem, c.robot, c.problem.knots);
-    const Eigen::MatrixXd reference =
-        CentralDifferences(c.y, f.num_rows(), [&](const std::vector<double>& y) { return Outputs(&g, y); });
-    const Eigen::MatrixXd tangent = f.Tangent(Eigen::MatrixXd::Identity(f.num_variables(), f.num_variables()));
-    const Eigen::MatrixXd adjoint = f.Adjoint(Eigen::MatrixXd::Identity(f.num_rows(), f.num_rows())).transpose();
+    const Eigen::MatrixXd reference = CentralDifferences(
+        c.y, f.num_rows(), [&](const std::vector<double>& y) { return Outputs(&g, y); });
+    const Eigen::MatrixXd tangent =
+        f.Tangent(Eigen::MatrixXd::Identity(f.num_variables(), f.num_variables()));
+    const Eigen::MatrixXd adjoint =
+        f.Adjoint(Eigen::MatrixXd::Identity(f.num_rows(), f.num_rows())).transpose();
     EXPECT_LE(RelativeError(tangent, reference), kTolerance);
     EXPECT_LE(RelativeError(adjoint, reference), kTolerance);
     EXPECT_LE(RelativeError(f.Jacobian(), tangent), 1e-12);  // the same sums in another order
@@ -298,9 +302,9 @@ TEST(ReducedFunnel, ABrokenAdjointStageIsCaught) {
     int argument;  // 3: P_{i+1}, 4: S_i (funnel defect) or P_i's neighbour (Riccati)
     double scale;
   };
-  for (const Break& b : {Break{LiftedTermKind::kFunnelDefect, 4, -1.0},
-                         Break{LiftedTermKind::kFunnelDefect, 3, 1.1},
-                         Break{LiftedTermKind::kRiccatiDefect, 3, 0.9}}) {
+  for (const Break& b :
+       {Break{LiftedTermKind::kFunnelDefect, 4, -1.0}, Break{LiftedTermKind::kFunnelDefect, 3, 1.1},
+        Break{LiftedTermKind::kRiccatiDefect, 3, 0.9}}) {
     ReducedFunnel f(c.problem, c.robot, c.problem.knots, [&](std::vector<LiftedTerm>* terms) {
       for (LiftedTerm& t : *terms) {
         if (t.kind == b.kind && t.interval == 3) {

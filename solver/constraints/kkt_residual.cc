@@ -34,8 +34,8 @@ KktResidual MeasureKktResidual(PenalizedProblem* pp) {
         if (barrier) {
           lhat = g < delta ? state.mu * (delta / g - 1.0) / delta : 0.0;
         } else {
-          lhat = std::max(0.0, block.lambda[size_t(i)] -
-                                   block.rho * (g - state.inequality_shift * delta));
+          lhat = std::max(
+              0.0, block.lambda[size_t(i)] - block.rho * (g - state.inequality_shift * delta));
         }
         complementarity = std::max(complementarity, std::abs(lhat * g));
       }

@@ -14,12 +14,14 @@ FormulationCost EstimateFormulationCost(const Problem& problem, const RobotModel
   // Robust rows per interval: the funnel cost, the input bounds, the state bounds.
   double rows = (nx + nu) * c;
   if (problem.input_bounds.lower.size() > 0) {
-    rows += double(FiniteBoundTerms(problem.input_bounds.lower, problem.input_bounds.upper).size()) *
-            (paper ? 2 * nu : 1);
+    rows +=
+        double(FiniteBoundTerms(problem.input_bounds.lower, problem.input_bounds.upper).size()) *
+        (paper ? 2 * nu : 1);
   }
   if (problem.state_bounds.lower.size() > 0) {
-    rows += double(FiniteBoundTerms(problem.state_bounds.lower, problem.state_bounds.upper).size()) *
-            (paper ? 2 * nx : 1);
+    rows +=
+        double(FiniteBoundTerms(problem.state_bounds.lower, problem.state_bounds.upper).size()) *
+        (paper ? 2 * nx : 1);
   }
   double m = (N - 1) * rows + nx * c;
   for (const CircleObstacle& o : problem.obstacles) {

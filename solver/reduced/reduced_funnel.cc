@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "solver/transcription/dirtrel_transcription.h"
@@ -16,16 +17,16 @@ constexpr int kFunnelSelf = 5;
 
 }  // namespace
 
-ReducedFunnel::ReducedFunnel(const Problem& problem, std::shared_ptr<const RobotModel> robot,
-                             int N, const TermEditor& edit)
+ReducedFunnel::ReducedFunnel(const Problem& problem, std::shared_ptr<const RobotModel> robot, int N,
+                             const TermEditor& edit)
     : problem_(problem),
       robot_(std::move(robot)),
       N_(N),
       nx_(robot_->NumStates()),
       nu_(robot_->NumInputs()),
       vars_(N, nx_, nu_) {
-  const int columns = int(InitialFunnelFactor(problem.robust.E1).cols()) +
-                      robot_->NumDisturbances();
+  const int columns =
+      int(InitialFunnelFactor(problem.robust.E1).cols()) + robot_->NumDisturbances();
   funnel_ = FunnelVariables(N, nx_, columns);
   cache_ = std::make_shared<LinearizationCache>(robot_, problem.integrator,
                                                 CacheKnots(&vars_, &funnel_), 1);
@@ -45,8 +46,8 @@ ReducedFunnel::ReducedFunnel(const Problem& problem, std::shared_ptr<const Robot
         break;
       case LiftedTermKind::kCost:
       case LiftedTermKind::kInequality:
-        outputs_.push_back({term.kind, term.label, num_rows_, term.function->num_residuals(),
-                            term.delta});
+        outputs_.push_back(
+            {term.kind, term.label, num_rows_, term.function->num_residuals(), term.delta});
         output_terms_.push_back(t);
         num_rows_ += term.function->num_residuals();
         break;
@@ -114,8 +115,8 @@ bool ReducedFunnel::Evaluate(const double* y, bool jacobians) {
   for (size_t t = 0; t < terms_.size(); ++t) {
     const LiftedTerm& term = terms_[t];
     // Without Jacobians only the outputs are needed: the defects are zero by construction.
-    const bool defect = term.kind == LiftedTermKind::kRiccatiDefect ||
-                        term.kind == LiftedTermKind::kFunnelDefect;
+    const bool defect =
+        term.kind == LiftedTermKind::kRiccatiDefect || term.kind == LiftedTermKind::kFunnelDefect;
     if (defect && !jacobians) continue;
     Evaluated& e = evaluated_[t];
     parameters.clear();
@@ -170,8 +171,7 @@ Eigen::MatrixXd ReducedFunnel::Push(int t, int skip, const Eigen::MatrixXd& dY,
 }
 
 void ReducedFunnel::Pull(int t, int skip, const Eigen::MatrixXd& L, Eigen::MatrixXd* gY,
-                         std::vector<Eigen::MatrixXd>* gP,
-                         std::vector<Eigen::MatrixXd>* gS) const {
+                         std::vector<Eigen::MatrixXd>* gP, std::vector<Eigen::MatrixXd>* gS) const {
   const LiftedTerm& term = terms_[size_t(t)];
   const Evaluated& e = evaluated_[size_t(t)];
   for (int a = 0; a < int(term.arguments.size()); ++a) {
@@ -192,28 +192,36 @@ void ReducedFunnel::Pull(int t, int skip, const Eigen::MatrixXd& L, Eigen::Matri
   }
 }
 
+void ReducedFunnel::RequireJacobians() const {
+  if (!has_jacobians_) {
+    throw std::logic_error("ReducedFunnel: a sweep needs Evaluate(..., jacobians = true) first");
+  }
+}
+
 Eigen::MatrixXd ReducedFunnel::Tangent(const Eigen::MatrixXd& dY) const {
+  RequireJacobians();
   const Eigen::Index k = dY.cols();
   std::vector<Eigen::MatrixXd> dP(size_t(N_), Eigen::MatrixXd::Zero(funnel_.packed_size(), k));
-  std::vector<Eigen::MatrixXd> dS(size_t(N_),
-                                  Eigen::MatrixXd::Zero(nx_ * funnel_.columns(), k));
-  for (int i = N_ - 2; i >= 0; --i) dP[size_t(i)] = -Push(riccati_[size_t(i)], kRiccatiSelf, dY, dP, dS);
+  std::vector<Eigen::MatrixXd> dS(size_t(N_), Eigen::MatrixXd::Zero(nx_ * funnel_.columns(), k));
+  for (int i = N_ - 2; i >= 0; --i)
+    dP[size_t(i)] = -Push(riccati_[size_t(i)], kRiccatiSelf, dY, dP, dS);
   for (int i = 0; i + 1 < N_; ++i) {
     dS[size_t(i + 1)] = -Push(funnel_defect_[size_t(i)], kFunnelSelf, dY, dP, dS);
   }
   Eigen::MatrixXd out(num_rows_, k);
   for (size_t o = 0; o < outputs_.size(); ++o) {
-    out.middleRows(outputs_[o].first_row, outputs_[o].rows) = Push(output_terms_[o], -1, dY, dP, dS);
+    out.middleRows(outputs_[o].first_row, outputs_[o].rows) =
+        Push(output_terms_[o], -1, dY, dP, dS);
   }
   return out;
 }
 
 Eigen::MatrixXd ReducedFunnel::Adjoint(const Eigen::MatrixXd& W) const {
+  RequireJacobians();
   const Eigen::Index k = W.cols();
   Eigen::MatrixXd gY = Eigen::MatrixXd::Zero(num_variables(), k);
   std::vector<Eigen::MatrixXd> gP(size_t(N_), Eigen::MatrixXd::Zero(funnel_.packed_size(), k));
-  std::vector<Eigen::MatrixXd> gS(size_t(N_),
-                                  Eigen::MatrixXd::Zero(nx_ * funnel_.columns(), k));
+  std::vector<Eigen::MatrixXd> gS(size_t(N_), Eigen::MatrixXd::Zero(nx_ * funnel_.columns(), k));
   for (size_t o = 0; o < outputs_.size(); ++o) {
     Pull(output_terms_[o], -1, W.middleRows(outputs_[o].first_row, outputs_[o].rows), &gY, &gP,
          &gS);

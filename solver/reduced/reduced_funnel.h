@@ -80,7 +80,8 @@ class ReducedFunnel {
   const FunnelVariables& funnel() const { return funnel_; }
   const TrajectoryVariables& trajectory() const { return vars_; }
 
-  // After Evaluate(.., true): J dY (num_rows x k) and J' W (num_variables x k).
+  // After a successful Evaluate(.., true): J dY (num_rows x k) and J' W (num_variables x k);
+  // std::logic_error otherwise.
   Eigen::MatrixXd Tangent(const Eigen::MatrixXd& dY) const;
   Eigen::MatrixXd Adjoint(const Eigen::MatrixXd& W) const;
   // The whole reduced Jacobian (num_rows x num_variables): adjoint sweeps, one per row, or
@@ -102,6 +103,7 @@ class ReducedFunnel {
   void Pull(int term, int skip, const Eigen::MatrixXd& L, Eigen::MatrixXd* gY,
             std::vector<Eigen::MatrixXd>* gP, std::vector<Eigen::MatrixXd>* gS) const;
   int ArgumentSize(const LiftedArgument& a) const;
+  void RequireJacobians() const;
   int YColumn(const LiftedArgument& a) const;
 
   const Problem problem_;

@@ -46,9 +46,12 @@ SweepTimes Measure(int nx, int N, int repeats) {
   set("nw", nw);
   set("nq", 0);
   for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < nx; ++j) set("A[" + std::to_string(i) + "," + std::to_string(j) + "]", 0.3 * normal(rng));
-    for (int j = 0; j < nu; ++j) set("B[" + std::to_string(i) + "," + std::to_string(j) + "]", normal(rng));
-    for (int j = 0; j < nw; ++j) set("G[" + std::to_string(i) + "," + std::to_string(j) + "]", normal(rng));
+    for (int j = 0; j < nx; ++j)
+      set("A[" + std::to_string(i) + "," + std::to_string(j) + "]", 0.3 * normal(rng));
+    for (int j = 0; j < nu; ++j)
+      set("B[" + std::to_string(i) + "," + std::to_string(j) + "]", normal(rng));
+    for (int j = 0; j < nw; ++j)
+      set("G[" + std::to_string(i) + "," + std::to_string(j) + "]", normal(rng));
   }
   Problem& q = p.problem;
   q.knots = N;
@@ -95,8 +98,9 @@ double Slope(const std::vector<int>& x, const std::vector<double>& t) {
 
 void Table(const char* title, const char* axis, const std::vector<int>& values, bool vary_n,
            int fixed, int repeats) {
-  std::printf("%s\n\n| %s | blocks ms | gradient sweep ms | tangent sweep ms |\n|---|---|---|---|\n",
-              title, axis);
+  std::printf(
+      "%s\n\n| %s | blocks ms | gradient sweep ms | tangent sweep ms |\n|---|---|---|---|\n", title,
+      axis);
   std::vector<double> b, g, t;
   for (int v : values) {
     const SweepTimes s = vary_n ? Measure(fixed, v, repeats) : Measure(v, fixed, repeats);
@@ -113,10 +117,10 @@ void Table(const char* title, const char* axis, const std::vector<int>& values, 
 }  // namespace
 
 int SweepMode(const std::vector<int>& knots, const std::vector<int>& states, int repeats) {
-  Table("Reduced sweeps against N (nx = 4, nu = 1, nw = 3), median of repeated calls", "N",
-        knots, true, 4, repeats);
-  Table("Reduced sweeps against nx (N = 101, nu = max(1, nx / 3), nw = 3)", "nx", states,
-        false, 101, repeats);
+  Table("Reduced sweeps against N (nx = 4, nu = 1, nw = 3), median of repeated calls", "N", knots,
+        true, 4, repeats);
+  Table("Reduced sweeps against nx (N = 101, nu = max(1, nx / 3), nw = 3)", "nx", states, false,
+        101, repeats);
   return 0;
 }
 

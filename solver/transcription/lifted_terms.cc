@@ -31,8 +31,8 @@ std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
   auto add = [&](LiftedTermKind kind, int interval, std::unique_ptr<ceres::CostFunction> f,
                  std::vector<LiftedArgument> arguments, std::string label,
                  std::vector<double> delta = {}) {
-    terms.push_back({kind, interval, std::move(f), std::move(arguments), std::move(label),
-                     std::move(delta)});
+    terms.push_back(
+        {kind, interval, std::move(f), std::move(arguments), std::move(label), std::move(delta)});
   };
   for (int i = 0; i + 1 < N; ++i) {
     const std::string at = ", interval " + std::to_string(i);
@@ -47,17 +47,16 @@ std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
     if (analytic) {
       riccati = std::make_unique<RiccatiDefectCostFunction>(cache, i, problem.lqr.Q, R);
       funnel = std::make_unique<FunnelDefectCostFunction>(cache, i, R, sqrt_D, c);
-      cost = std::make_unique<FunnelCostCostFunction>(cache, i, R, sqrt_Ql, sqrt_Rl, c,
-                                                      rs.weight);
+      cost = std::make_unique<FunnelCostCostFunction>(cache, i, R, sqrt_Ql, sqrt_Rl, c, rs.weight);
       if (input_bounds) {
-        bounds = std::make_unique<RobustInputBoundCostFunction>(cache, i, R,
-                                                                problem.input_bounds, rs.rule, c);
+        bounds = std::make_unique<RobustInputBoundCostFunction>(cache, i, R, problem.input_bounds,
+                                                                rs.rule, c);
       }
     } else {
       riccati = MakeAutoDiffCostFunction(RiccatiDefectResidual(cache, i, problem.lqr.Q, R));
       funnel = MakeAutoDiffCostFunction(FunnelDefectResidual(cache, i, R, sqrt_D, c));
-      cost = MakeAutoDiffCostFunction(
-          FunnelCostResidual(cache, i, R, sqrt_Ql, sqrt_Rl, c, rs.weight));
+      cost =
+          MakeAutoDiffCostFunction(FunnelCostResidual(cache, i, R, sqrt_Ql, sqrt_Rl, c, rs.weight));
       if (input_bounds) {
         bounds = MakeAutoDiffCostFunction(
             RobustInputBoundResidual(cache, i, R, problem.input_bounds, rs.rule, c));
@@ -90,8 +89,7 @@ std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
           {{V::kState, i}, {V::kFunnel, i}},
           "robust obstacle " + std::to_string(k) + ", knot " + std::to_string(i),
           std::vector<double>(rs.rule == RobustRule::kPaper ? 2 * nx : 1,
-                              std::max(1e-3, problem.solver.barrier_delta * o.radius *
-                                                 o.radius)));
+                              std::max(1e-3, problem.solver.barrier_delta * o.radius * o.radius)));
     }
   }
   return terms;

@@ -15,6 +15,21 @@ namespace {
 constexpr int kRiccatiSelf = 4;
 constexpr int kFunnelSelf = 5;
 
+// The rows of a sweep's matrices that an argument stands for: its P_i or S_i block (P, S), or
+// the `size` rows of y from `column` (the state, input or time step).
+template <class Matrix, class Blocks>
+auto ArgumentRows(const LiftedArgument& a, int column, int size, Matrix& y, Blocks& P, Blocks& S)
+    -> decltype(y.middleRows(0, 0)) {
+  switch (a.variable) {
+    case LiftedVariable::kRiccati:
+      return P[size_t(a.knot)].topRows(P[size_t(a.knot)].rows());
+    case LiftedVariable::kFunnel:
+      return S[size_t(a.knot)].topRows(S[size_t(a.knot)].rows());
+    default:
+      return y.middleRows(column, size);
+  }
+}
+
 }  // namespace
 
 ReducedFunnel::ReducedFunnel(const Problem& problem, std::shared_ptr<const RobotModel> robot, int N,
@@ -154,18 +169,8 @@ Eigen::MatrixXd ReducedFunnel::Push(int t, int skip, const Eigen::MatrixXd& dY,
   for (int a = 0; a < int(term.arguments.size()); ++a) {
     if (a == skip) continue;
     const LiftedArgument& arg = term.arguments[size_t(a)];
-    const RowMajorMatrix& J = e.jacobian[size_t(a)];
-    switch (arg.variable) {
-      case LiftedVariable::kRiccati:
-        out.noalias() += J * dP[size_t(arg.knot)];
-        break;
-      case LiftedVariable::kFunnel:
-        out.noalias() += J * dS[size_t(arg.knot)];
-        break;
-      default:
-        out.noalias() += J * dY.middleRows(YColumn(arg), J.cols());
-        break;
-    }
+    out.noalias() += e.jacobian[size_t(a)] *
+                     ArgumentRows(arg, YColumn(arg), ArgumentSize(arg), dY, dP, dS);
   }
   return out;
 }
@@ -177,18 +182,8 @@ void ReducedFunnel::Pull(int t, int skip, const Eigen::MatrixXd& L, Eigen::Matri
   for (int a = 0; a < int(term.arguments.size()); ++a) {
     if (a == skip) continue;
     const LiftedArgument& arg = term.arguments[size_t(a)];
-    const RowMajorMatrix& J = e.jacobian[size_t(a)];
-    switch (arg.variable) {
-      case LiftedVariable::kRiccati:
-        (*gP)[size_t(arg.knot)].noalias() += J.transpose() * L;
-        break;
-      case LiftedVariable::kFunnel:
-        (*gS)[size_t(arg.knot)].noalias() += J.transpose() * L;
-        break;
-      default:
-        gY->middleRows(YColumn(arg), J.cols()).noalias() += J.transpose() * L;
-        break;
-    }
+    ArgumentRows(arg, YColumn(arg), ArgumentSize(arg), *gY, *gP, *gS).noalias() +=
+        e.jacobian[size_t(a)].transpose() * L;
   }
 }
 

@@ -71,6 +71,8 @@ const char* ToString(InnerSolver solver) {
       return "ceres";
     case InnerSolver::kAuto:
       return "auto";
+    case InnerSolver::kQuasiNewton:
+      return "quasi_newton";
   }
   return "unknown";
 }
@@ -125,7 +127,7 @@ bool ParseInequalityMethod(const std::string& name, InequalityMethod* out) {
 
 bool ParseInnerSolver(const std::string& name, InnerSolver* out) {
   const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres,
-                               InnerSolver::kAuto};
+                               InnerSolver::kAuto, InnerSolver::kQuasiNewton};
   return ParseEnum(name, values, out);
 }
 

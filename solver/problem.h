@@ -28,7 +28,11 @@ enum class InequalityMethod { kPenalty, kBarrier };
 // restored by the exact recursions after every step and those defects held exactly; `auto`
 // (default) starts with `ceres` and switches to the other solver when the outer loop stalls
 // (AugmentedLagrangianOptions::stall_outer_iterations), at most kAutoInnerSolverStages runs.
-enum class InnerSolver { kProjected, kCeres, kAuto };
+// The reduced formulation has no defects: there `projected` and `auto` are the projected LM
+// without dependent variables, `ceres` is Ceres' LM, and `quasi_newton` is
+// SolveStructuredQuasiNewton (optimizer/structured_quasi_newton.h), which needs the reduced
+// formulation (with formulation auto it selects reduced).
+enum class InnerSolver { kProjected, kCeres, kAuto, kQuasiNewton };
 constexpr int kAutoInnerSolverStages = 3;     // ceres, projected, ceres
 constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before a switch
 // DIRTREL's formulation: `lifted` makes P_i and S_i decision variables tied to the trajectory

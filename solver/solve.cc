@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "solver/dynamics/linearization.h"
 #include "solver/error.h"
+#include "solver/interrupt.h"
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
+#include "solver/optimizer/structured_quasi_newton.h"
 #include "solver/reduced/formulation_choice.h"
+#include "solver/reduced/reduced_robust_part.h"
 #include "solver/reduced/reduced_transcription.h"
 #include "solver/transcription/dirtrel_transcription.h"
 #include "solver/transcription/initial_guess.h"
@@ -55,10 +59,43 @@ DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel>
   al.initial_rho = problem.solver.dirtrel_initial_rho;
   // The robust rows are dense in y, and so is J'J.
   al.linear_solver = ceres::DENSE_NORMAL_CHOLESKY;
-  const InnerSolver inner = problem.solver.dirtrel_inner_solver == InnerSolver::kCeres
-                                ? InnerSolver::kCeres
-                                : InnerSolver::kProjected;
+  const InnerSolver requested = problem.solver.dirtrel_inner_solver;
+  const InnerSolver inner =
+      requested == InnerSolver::kCeres || requested == InnerSolver::kQuasiNewton
+          ? requested
+          : InnerSolver::kProjected;
   if (inner == InnerSolver::kProjected) al.projection = [] { return true; };
+  ReducedRobustPart robust(d.get(), vars);
+  if (inner == InnerSolver::kQuasiNewton) {
+    // Only the sparse DIRTRAN blocks go through Ceres' evaluation; the robust part is
+    // evaluated by its own sweeps.
+    d->evaluation->set_prepare_on_callback(false);
+    StructuredQuasiNewtonOptions qn;
+    qn.function_tolerance = al.function_tolerance;
+    qn.parameter_tolerance = al.parameter_tolerance;
+    qn.gradient_tolerance = al.gradient_tolerance;
+    qn.parameter_blocks = d->parameter_blocks;
+    qn.stop_requested = [] { return StopRequested(); };
+    const std::set<ceres::ResidualBlockId> robust_blocks(d->output_blocks.begin(),
+                                                         d->output_blocks.end());
+    std::vector<ceres::ResidualBlockId> all;
+    d->penalized->problem().GetResidualBlocks(&all);
+    for (ceres::ResidualBlockId id : all) {
+      if (robust_blocks.count(id) == 0) qn.sparse_residuals.push_back(id);
+    }
+    al.inner_solve = [&d, &robust, qn](int max_iterations) mutable {
+      qn.max_iterations = max_iterations;
+      const StructuredQuasiNewtonSummary s =
+          SolveStructuredQuasiNewton(&d->penalized->problem(), &robust, qn);
+      InnerSolveSummary out;
+      out.iterations = s.iterations();
+      out.converged = s.converged;
+      if (s.failed && s.iterations() == 0) out.failure = s.message;
+      out.message = s.message + " (" + std::to_string(s.damped_updates) + " damped, " +
+                    std::to_string(s.skipped_updates) + " skipped BFGS updates)";
+      return out;
+    };
+  }
   DirtrelRun run;
   run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);
   run.nominal = d->penalized->Objective("nominal");
@@ -173,8 +210,16 @@ DirtrelRun RunLiftedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> 
 DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                       TrajectoryVariables* vars, const AugmentedLagrangianOptions& al,
                       const OuterIterationCallback& on_iteration) {
+  const bool quasi_newton = problem.solver.dirtrel_inner_solver == InnerSolver::kQuasiNewton;
+  if (quasi_newton && problem.solver.formulation == Formulation::kLifted) {
+    throw InputError(problem.source +
+                     ": solver.dirtrel_inner_solver (--inner_solver) quasi_newton needs the "
+                     "reduced formulation: set solver.formulation (--formulation) to reduced "
+                     "or auto, or choose another inner solver");
+  }
   const Formulation formulation = problem.solver.formulation == Formulation::kAuto
-                                      ? ChooseFormulation(problem, *robot)
+                                      ? (quasi_newton ? Formulation::kReduced
+                                                      : ChooseFormulation(problem, *robot))
                                       : problem.solver.formulation;
   if (formulation == Formulation::kReduced) {
     return RunReducedDirtrel(problem, robot, vars, al, on_iteration);
@@ -314,7 +359,8 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   if (std::isfinite(s.max_defect)) {
     EvaluateFeedbackAndFunnel(problem, *robot, vars, &s);
     if (dirtrel && robust_run.funnel.N() == vars.N()) {
-      // K, P, E and l_W from the lifted variables (reduced: by the recursions); Algorithm 1 (above) stays as the check.
+      // K, P, E and l_W from the lifted variables (reduced: by the recursions); Algorithm 1
+      // (above) stays as the check.
       const LiftedFunnel lifted = EvaluateLiftedFunnel(problem, *robot, vars, robust_run.funnel);
       s.K = lifted.K;
       s.P = lifted.P;

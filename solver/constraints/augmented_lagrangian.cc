@@ -121,7 +121,15 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     bool inner_converged = false;
     const long long failures_before = pp->failures().count();
     std::string failure;
-    if (options.projection) {
+    if (options.inner_solve) {
+      const InnerSolveSummary summary = options.inner_solve(solver_options.max_num_iterations);
+      inner = summary.iterations;
+      if (options.ceres_progress) {
+        std::printf("  inner solve: %s after %d iterations\n", summary.message.c_str(), inner);
+      }
+      inner_converged = summary.converged;
+      failure = summary.failure;
+    } else if (options.projection) {
       projected_options.max_iterations = solver_options.max_num_iterations;
       // Penalty mode: the inequalities' inactive rows carry their slopes for the LM's
       // working-set model.

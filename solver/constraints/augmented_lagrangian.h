@@ -33,6 +33,7 @@
 
 #include "solver/constraints/kkt_residual.h"
 #include "solver/constraints/penalized_problem.h"
+#include "solver/optimizer/inner_solver.h"
 #include "solver/problem.h"
 #include "solver/solution.h"
 
@@ -78,6 +79,9 @@ struct AugmentedLagrangianOptions {
   std::function<bool()> projection;
   std::vector<const double*> projected_blocks;  // the parameter blocks `projection` rewrites
   std::vector<ceres::ResidualBlockId> projected_residuals;  // PenalizedProblem::SetProjected's
+  // Non-empty: every inner solve is this one, with the iteration budget (takes precedence over
+  // `projection`).
+  InnerSolve inner_solve;
   // The inner LM's linear solver: sparse for block-banded Jacobians; the reduced formulation's
   // dense robust rows make J'J dense.
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;

@@ -31,7 +31,7 @@ std::function<bool(double*)> RawEvaluator(std::shared_ptr<const ceres::CostFunct
 
 }  // namespace
 
-void PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunction> cost,
+ceres::ResidualBlockId PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunction> cost,
                                std::vector<double*> blocks, std::string label,
                                std::string group) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(cost));
@@ -40,18 +40,20 @@ void PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunction> cost,
                     RawEvaluator(raw, blocks)});
   costs_.back().id = problem_->AddResidualBlock(
       std::make_unique<CostTermResidual>(counted, state_).release(), nullptr, blocks);
+  return costs_.back().id;
 }
 
-void PenalizedProblem::AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
+ceres::ResidualBlockId PenalizedProblem::AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
                                    std::vector<double*> blocks, std::string label) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kEquality);
   constraint_ids_.push_back(problem_->AddResidualBlock(
       std::make_unique<EqualityPenaltyResidual>(counted, block).release(), nullptr, blocks));
+  return constraint_ids_.back();
 }
 
-void PenalizedProblem::AddInequality(std::unique_ptr<ceres::CostFunction> constraint,
+ceres::ResidualBlockId PenalizedProblem::AddInequality(std::unique_ptr<ceres::CostFunction> constraint,
                                      std::vector<double*> blocks, std::string label,
                                      std::vector<double> delta) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
@@ -60,6 +62,7 @@ void PenalizedProblem::AddInequality(std::unique_ptr<ceres::CostFunction> constr
   block->delta = delta.empty() ? std::vector<double>(block->size, 1.0) : std::move(delta);
   constraint_ids_.push_back(problem_->AddResidualBlock(
       std::make_unique<InequalityResidual>(counted, block, state_).release(), nullptr, blocks));
+  return constraint_ids_.back();
 }
 
 std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(

@@ -70,37 +70,40 @@ class PenalizedProblem {
   // The evaluations of this problem's residual blocks inside the solver that failed.
   const EvaluationFailures& failures() const { return *failures_; }
 
+  // Each Add returns the residual block it added to problem().
   // A residual block is given either as a functor (residuals/autodiff.h), which is autodiffed
   // with DynamicAutoDiffCostFunction, or as a ready ceres::CostFunction (e.g. one with
   // analytic derivatives). `group` names the part of the objective a cost belongs to
   // ("nominal", "robust").
   template <class Functor, penalized_detail::EnableIfFunctor<Functor> = 0>
-  void AddCost(Functor cost, std::vector<double*> blocks, std::string label,
-               std::string group = "nominal") {
-    AddCost(MakeAutoDiffCostFunction(std::move(cost)), std::move(blocks), std::move(label),
-            std::move(group));
+  ceres::ResidualBlockId AddCost(Functor cost, std::vector<double*> blocks, std::string label,
+                                 std::string group = "nominal") {
+    return AddCost(MakeAutoDiffCostFunction(std::move(cost)), std::move(blocks),
+                   std::move(label), std::move(group));
   }
-  void AddCost(std::unique_ptr<ceres::CostFunction> cost, std::vector<double*> blocks,
-               std::string label, std::string group = "nominal");
+  ceres::ResidualBlockId AddCost(std::unique_ptr<ceres::CostFunction> cost,
+                                 std::vector<double*> blocks, std::string label,
+                                 std::string group = "nominal");
 
   template <class Functor, penalized_detail::EnableIfFunctor<Functor> = 0>
-  void AddEquality(Functor constraint, std::vector<double*> blocks, std::string label) {
-    AddEquality(MakeAutoDiffCostFunction(std::move(constraint)), std::move(blocks),
-                std::move(label));
+  ceres::ResidualBlockId AddEquality(Functor constraint, std::vector<double*> blocks,
+                                     std::string label) {
+    return AddEquality(MakeAutoDiffCostFunction(std::move(constraint)), std::move(blocks),
+                       std::move(label));
   }
-  void AddEquality(std::unique_ptr<ceres::CostFunction> constraint, std::vector<double*> blocks,
-                   std::string label);
+  ceres::ResidualBlockId AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
+                                     std::vector<double*> blocks, std::string label);
 
   // `delta`: the barrier's activation scale per component (empty: 1 for all).
   template <class Functor, penalized_detail::EnableIfFunctor<Functor> = 0>
-  void AddInequality(Functor constraint, std::vector<double*> blocks, std::string label,
-                     std::vector<double> delta = {}) {
-    AddInequality(MakeAutoDiffCostFunction(std::move(constraint)), std::move(blocks),
-                  std::move(label), std::move(delta));
+  ceres::ResidualBlockId AddInequality(Functor constraint, std::vector<double*> blocks,
+                                       std::string label, std::vector<double> delta = {}) {
+    return AddInequality(MakeAutoDiffCostFunction(std::move(constraint)), std::move(blocks),
+                         std::move(label), std::move(delta));
   }
-  void AddInequality(std::unique_ptr<ceres::CostFunction> constraint,
-                     std::vector<double*> blocks, std::string label,
-                     std::vector<double> delta = {});
+  ceres::ResidualBlockId AddInequality(std::unique_ptr<ceres::CostFunction> constraint,
+                                       std::vector<double*> blocks, std::string label,
+                                       std::vector<double> delta = {});
 
   // Sum of the cost terms at the current parameter values (cost_scale ignored), of one group
   // or (empty) of all. NaN if any term cannot be evaluated.

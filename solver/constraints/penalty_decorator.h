@@ -42,6 +42,11 @@ class PenaltyDecorator : public ceres::CostFunction {
   }
 
   const ceres::CostFunction& inner() const { return *inner_; }
+  // r_i = phi_i(c) and phi_i'(c) for the inner residual c of row i: the map alone, for a
+  // caller that evaluates c itself (reduced_robust_part.h).
+  bool Apply(int i, double c, double* value, double* slope) const {
+    return Map(i, c, value, slope);
+  }
 
  protected:
   // r_i = phi_i(c), and phi_i'(c). Return false to reject the evaluation point.

@@ -643,7 +643,7 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   if (section.Has("dirtrel_inner_solver")) {
     settings->dirtrel_inner_solver = ParseName<InnerSolver>(
         reader, section.Get("dirtrel_inner_solver"), section.Field("dirtrel_inner_solver"),
-        &ParseInnerSolver, {"projected", "ceres", "auto"});
+        &ParseInnerSolver, {"projected", "ceres", "auto", "quasi_newton"});
   }
   if (section.Has("formulation")) {
     settings->formulation =

@@ -23,15 +23,33 @@ std::vector<double> ReducedEvaluation::Point(const TrajectoryVariables& vars) co
 }
 
 void ReducedEvaluation::PrepareForEvaluation(bool evaluate_jacobians, bool) {
-  Prepare(Point(*vars_), evaluate_jacobians);
+  if (prepare_on_callback_) Prepare(Point(*vars_), evaluate_jacobians);
+}
+
+bool ReducedEvaluation::PrepareSweeps(const std::vector<double>& y) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (y == y_ && (has_sweeps_ || !valid_)) return valid_;
+  y_ = y;
+  ++evaluations_;
+  valid_ = funnel_->Evaluate(y.data(), true);
+  has_sweeps_ = valid_;
+  has_jacobian_ = false;
+  return valid_;
+}
+
+Eigen::VectorXd ReducedEvaluation::Adjoint(const Eigen::VectorXd& W) const {
+  return funnel_->Adjoint(W);
 }
 
 bool ReducedEvaluation::Prepare(const std::vector<double>& y, bool jacobian) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (y == y_ && (has_jacobian_ || !jacobian || !valid_)) return valid_;
-  y_ = y;
-  ++evaluations_;
-  valid_ = funnel_->Evaluate(y.data(), jacobian);
+  if (y != y_ || !has_sweeps_ || !jacobian) {
+    y_ = y;
+    ++evaluations_;
+    valid_ = funnel_->Evaluate(y.data(), jacobian);
+    has_sweeps_ = valid_ && jacobian;
+  }
   has_jacobian_ = valid_ && jacobian;
   if (has_jacobian_) {
     ++jacobian_evaluations_;

@@ -36,6 +36,14 @@ class ReducedEvaluation : public ceres::EvaluationCallback {
   // the recursions cannot be evaluated there.
   bool Prepare(const std::vector<double>& y, bool jacobian);
 
+  // Makes y the current point with the blocks' Jacobians, for Adjoint, but without J.
+  bool PrepareSweeps(const std::vector<double>& y);
+  // J' W at the current point (after a successful PrepareSweeps or Prepare(.., true)).
+  Eigen::VectorXd Adjoint(const Eigen::VectorXd& W) const;
+  // False: PrepareForEvaluation does nothing, and each block prepares its own point (a
+  // solver that evaluates only some blocks through ceres::Problem::Evaluate).
+  void set_prepare_on_callback(bool prepare) { prepare_on_callback_ = prepare; }
+
   // At the current point (after a successful Prepare).
   const Eigen::VectorXd& residuals() const { return funnel_->residuals(); }
   const RowMajorMatrix& jacobian() const { return jacobian_; }
@@ -53,7 +61,8 @@ class ReducedEvaluation : public ceres::EvaluationCallback {
   const TrajectoryVariables* vars_;
   std::mutex mutex_;
   std::vector<double> y_;
-  bool valid_ = false, has_jacobian_ = false;
+  bool valid_ = false, has_jacobian_ = false, has_sweeps_ = false;
+  bool prepare_on_callback_ = true;
   RowMajorMatrix jacobian_;
   long long evaluations_ = 0, jacobian_evaluations_ = 0;
 };

@@ -25,11 +25,13 @@ std::unique_ptr<ReducedDirtrelProblem> MakeReducedDirtrelProblem(
     const ReducedFunnel::Output& o = outputs[size_t(k)];
     auto f = std::make_unique<ReducedOutputCostFunction>(d->evaluation, k);
     if (o.kind == LiftedTermKind::kCost) {
-      d->penalized->AddCost(std::move(f), blocks, o.label, "robust");
+      d->output_blocks.push_back(d->penalized->AddCost(std::move(f), blocks, o.label, "robust"));
     } else {
-      d->penalized->AddInequality(std::move(f), blocks, o.label, o.delta);
+      d->output_blocks.push_back(
+          d->penalized->AddInequality(std::move(f), blocks, o.label, o.delta));
     }
   }
+  d->parameter_blocks = blocks;
   return d;
 }
 

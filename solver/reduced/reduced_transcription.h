@@ -7,6 +7,7 @@
 #define DIRTREL_SOLVER_REDUCED_REDUCED_TRANSCRIPTION_H_
 
 #include <memory>
+#include <vector>
 
 #include "dirtrel/robot_model.h"
 #include "solver/constraints/penalized_problem.h"
@@ -21,6 +22,10 @@ namespace dirtrel {
 struct ReducedDirtrelProblem {
   std::shared_ptr<ReducedEvaluation> evaluation;
   std::unique_ptr<PenalizedProblem> penalized;
+  // The residual block of each robust output (parallel to ReducedFunnel::outputs()).
+  std::vector<ceres::ResidualBlockId> output_blocks;
+  // y's parameter blocks in ReducedFunnel's column order: x_0 .. x_{N-1}, u_0 .. u_{N-2}, h.
+  std::vector<double*> parameter_blocks;
 };
 std::unique_ptr<ReducedDirtrelProblem> MakeReducedDirtrelProblem(
     const Problem& problem, std::shared_ptr<const RobotModel> robot, TrajectoryVariables* vars);

@@ -50,8 +50,9 @@ DEFINE_string(inner_solver, "",
               "DIRTREL's inner solver: ceres (Ceres' LM, the Riccati and funnel defects "
               "penalised) or projected (P and S restored by the exact recursions after every "
               "LM step, those defects held exactly) or auto (ceres, switching to the other one "
-              "whenever the outer loop stalls; at most 3 runs). Default: the problem file's "
-              "solver.dirtrel_inner_solver, else auto.");
+              "whenever the outer loop stalls; at most 3 runs) or quasi_newton (the reduced "
+              "formulation only: Gauss-Newton on DIRTRAN's terms, damped BFGS on the robust "
+              "terms). Default: the problem file's solver.dirtrel_inner_solver, else auto.");
 DEFINE_string(formulation, "",
               "DIRTREL's formulation: reduced (DIRTRAN's variables; P, K and S from the "
               "recursions, their Jacobians composed by tangent and adjoint sweeps), lifted (P "
@@ -131,7 +132,7 @@ void ApplyFlags(dirtrel::Problem* p) {
   }
   if (!FLAGS_inner_solver.empty() &&
       !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
-    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres or auto");
+    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres, auto or quasi_newton");
   }
   if (!FLAGS_formulation.empty() &&
       !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {

@@ -1,6 +1,6 @@
 // KktAssembly against the eliminated quasi-definite KKT matrix formed the straightforward way,
 // with dense products: J'J + (1 + 1/delta) C'C (lower triangle), g = J'r and diag(J'J).
-#include "solver/constraints/kkt_assembly.h"
+#include "solver/optimizer/kkt_assembly.h"
 
 #include <random>
 

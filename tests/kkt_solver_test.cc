@@ -2,7 +2,7 @@
 //     K = [ J'J + mu diag(d) + C'C   C' ]
 //         [ C                        0  ]
 // on a block-structured Jacobian assembled by KktAssembly, as the projected LM uses them.
-#include "solver/constraints/kkt_solver.h"
+#include "solver/optimizer/kkt_solver.h"
 
 #include <random>
 #include <vector>
@@ -10,7 +10,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "solver/constraints/kkt_assembly.h"
+#include "solver/optimizer/kkt_assembly.h"
 #include "tests/support/random_block_jacobian.h"
 
 namespace dirtrel {

@@ -1,6 +1,6 @@
 // VariableBlocksInResidualOrder: the column order of the projected LM must follow the problem,
 // not the heap (parameter_order.h).
-#include "solver/constraints/parameter_order.h"
+#include "solver/optimizer/parameter_order.h"
 
 #include <array>
 #include <memory>

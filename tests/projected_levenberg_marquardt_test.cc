@@ -5,7 +5,7 @@
 // and the cost residuals r = [p1 - 2; p2 - 1; 0.3 (y1 - 1); 0.3 (y2 - 0.5)].
 // The reference is the reduced problem (p substituted), solved by ceres::Solve: an independent
 // route to the same minimiser.
-#include "solver/constraints/projected_levenberg_marquardt.h"
+#include "solver/optimizer/projected_levenberg_marquardt.h"
 
 #include <cmath>
 #include <memory>

@@ -11,8 +11,8 @@
 
 #include "solver/constraints/infeasibility_detector.h"
 #include "solver/constraints/parameter_snapshot.h"
-#include "solver/constraints/projected_levenberg_marquardt.h"
 #include "solver/interrupt.h"
+#include "solver/optimizer/projected_levenberg_marquardt.h"
 
 namespace dirtrel {
 namespace {

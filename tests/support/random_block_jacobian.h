@@ -11,7 +11,7 @@
 #include <Eigen/SparseCore>
 #include <ceres/crs_matrix.h>
 
-#include "solver/constraints/kkt_assembly.h"
+#include "solver/optimizer/kkt_assembly.h"
 
 namespace dirtrel {
 

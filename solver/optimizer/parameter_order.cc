@@ -1,4 +1,4 @@
-#include "solver/constraints/parameter_order.h"
+#include "solver/optimizer/parameter_order.h"
 
 #include <unordered_set>
 

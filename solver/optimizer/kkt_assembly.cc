@@ -1,4 +1,4 @@
-#include "solver/constraints/kkt_assembly.h"
+#include "solver/optimizer/kkt_assembly.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "solver/constraints/projected_levenberg_marquardt.h"
+#include "solver/optimizer/projected_levenberg_marquardt.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 #include <ceres/cost_function.h>
 #include <ceres/crs_matrix.h>
 
-#include "solver/constraints/kkt_assembly.h"
-#include "solver/constraints/kkt_solver.h"
-#include "solver/constraints/parameter_order.h"
 #include "solver/constraints/parameter_snapshot.h"
 #include "solver/linalg/crs_view.h"
+#include "solver/optimizer/kkt_assembly.h"
+#include "solver/optimizer/kkt_solver.h"
+#include "solver/optimizer/parameter_order.h"
 
 namespace dirtrel {
 namespace {

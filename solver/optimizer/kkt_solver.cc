@@ -1,4 +1,4 @@
-#include "solver/constraints/kkt_solver.h"
+#include "solver/optimizer/kkt_solver.h"
 
 #include <Eigen/CholmodSupport>
 

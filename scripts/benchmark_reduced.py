@@ -3,7 +3,8 @@
 docs/benchmarks.md's "Reduced against lifted" table: for each problem and N, DIRTRAN's solve
 time (the warm start), and DIRTREL's own solve time (solution.json's dirtrel_seconds), outer
 and inner iterations, l_W and convergence with --formulation=lifted (the default inner
-solver, auto) and --formulation=reduced, and each DIRTREL/DIRTRAN ratio. Before it,
+solver, auto), --formulation=reduced (its default step, Gauss-Newton) and --formulation=reduced
+--inner_solver=quasi_newton, and each DIRTREL/DIRTRAN ratio. Before it,
 the time per LM iteration at nx = 12 (N = 61) and nx = 14 (N = 80, data/problems/linear14.yaml,
 the KUKA arm's size) for DIRTRAN and both formulations. Then dirtrel_benchmark --mode=sweep:
 the reduced sweeps' times against N and nx.
@@ -22,8 +23,14 @@ import tempfile
 from dirtrel_runs import ROOT, solve
 
 
+# The DIRTREL runs of the table: name -> dirtrel_solve flags.
+RUNS = [("lifted", ["--formulation=lifted"]),
+        ("reduced", ["--formulation=reduced"]),
+        ("quasi_newton", ["--formulation=reduced", "--inner_solver=quasi_newton"])]
+
+
 def row(problem, N, runs):
-    lifted, reduced = runs["lifted"], runs["reduced"]
+    lifted, reduced, qn = runs["lifted"], runs["reduced"], runs["quasi_newton"]
     dirtran = lifted["warm_start"]["seconds"]
 
     def cell(s):
@@ -31,32 +38,38 @@ def row(problem, N, runs):
         return "%.3f%s (%d/%d)" % (s["dirtrel_seconds"], mark, s["outer_iterations"],
                                    s["inner_iterations"])
 
-    return "| %s | %d | %.3f | %s | %.1f | %s | %.1f | %.4g / %.4g |" % (
+    return "| %s | %d | %.3f | %s | %.1f | %s | %.1f | %s | %.1f | %.4g / %.4g / %.4g |" % (
         problem, N, dirtran, cell(lifted), lifted["dirtrel_seconds"] / dirtran, cell(reduced),
-        reduced["dirtrel_seconds"] / dirtran, lifted["cost"]["robust"], reduced["cost"]["robust"])
+        reduced["dirtrel_seconds"] / dirtran, cell(qn), qn["dirtrel_seconds"] / dirtran,
+        lifted["cost"]["robust"], reduced["cost"]["robust"], qn["cost"]["robust"])
 
 
 def iteration_rows(build, tmp, cases):
     """Time per LM iteration: DIRTRAN's (its whole solve over its inner iterations), and DIRTREL's
-    first outer iteration (10 LM iterations from the DIRTRAN warm start, set-up included) with
-    the projected inner solver in each formulation (the same step)."""
+    first outer iteration (10 iterations from the DIRTRAN warm start, set-up included) with
+    the projected inner solver in each formulation (the same Gauss-Newton step), and with the
+    reduced formulation's quasi-Newton step (whose first iteration forms the Gauss-Newton
+    matrix, once per inner solve)."""
     print("| problem | N | DIRTRAN ms/iteration | lifted ms/iteration | reduced ms/iteration | "
-          "lifted/DIRTRAN | reduced/DIRTRAN |")
-    print("|---|---|---|---|---|---|---|")
+          "quasi-Newton ms/iteration | lifted/DIRTRAN | reduced/DIRTRAN | quasi-Newton/DIRTRAN |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    flags = {"lifted": ["--formulation=lifted", "--inner_solver=projected"],
+             "reduced": ["--formulation=reduced", "--inner_solver=projected"],
+             "quasi_newton": ["--formulation=reduced", "--inner_solver=quasi_newton"]}
     for problem, N in cases:
         per = {}
-        for f in ("lifted", "reduced"):
+        for f in ("lifted", "reduced", "quasi_newton"):
             s = solve(build, os.path.join(ROOT, "data", "problems", problem + ".yaml"),
                       os.path.join(tmp, "it_%s_%d_%s" % (problem, N, f)),
-                      ["--method=dirtrel", "--knots=%d" % N, "--formulation=" + f,
-                       "--inner_solver=projected", "--max_iterations=1",
-                       "--max_inner_iterations=10"])
+                      ["--method=dirtrel", "--knots=%d" % N, "--max_iterations=1",
+                       "--max_inner_iterations=10"] + flags[f])
             per[f] = 1e3 * s["dirtrel_seconds"] / max(1, s["inner_iterations"])
             warm = s["warm_start"]
             per["dirtran"] = 1e3 * warm["seconds"] / max(1, warm["inner_iterations"])
-        print("| %s | %d | %.2f | %.1f | %.1f | %.1f | %.1f |" % (
-            problem, N, per["dirtran"], per["lifted"], per["reduced"],
-            per["lifted"] / per["dirtran"], per["reduced"] / per["dirtran"]), flush=True)
+        print("| %s | %d | %.2f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
+            problem, N, per["dirtran"], per["lifted"], per["reduced"], per["quasi_newton"],
+            per["lifted"] / per["dirtran"], per["reduced"] / per["dirtran"],
+            per["quasi_newton"] / per["dirtran"]), flush=True)
     print()
 
 
@@ -76,15 +89,16 @@ def main():
             args.problems = ""
         else:
             print("| problem | N | DIRTRAN s | lifted s (outer/inner) | lifted/DIRTRAN | "
-                  "reduced s (outer/inner) | reduced/DIRTRAN | l_W lifted / reduced |")
-            print("|---|---|---|---|---|---|---|---|")
+                  "reduced s (outer/inner) | reduced/DIRTRAN | quasi-Newton s (outer/inner) | "
+                  "quasi-Newton/DIRTRAN | l_W lifted / reduced / quasi-Newton |")
+            print("|---|---|---|---|---|---|---|---|---|---|")
         for problem in filter(None, args.problems.split(",")):
             for N in [int(k) for k in args.knots.split(",")]:
                 runs = {}
-                for f in ("lifted", "reduced"):
+                for f, flags in RUNS:
                     runs[f] = solve(args.build, os.path.join(ROOT, "data", "problems", problem + ".yaml"),
                                     os.path.join(tmp, "%s_%d_%s" % (problem, N, f)),
-                                    ["--method=dirtrel", "--knots=%d" % N, "--formulation=" + f])
+                                    ["--method=dirtrel", "--knots=%d" % N] + flags)
                 print(row(problem, N, runs), flush=True)
     print("\n(nc = not converged; times in seconds; the lifted runs use the default inner solver, "
           "auto.)\n", flush=True)

@@ -211,12 +211,6 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                       TrajectoryVariables* vars, const AugmentedLagrangianOptions& al,
                       const OuterIterationCallback& on_iteration) {
   const bool quasi_newton = problem.solver.dirtrel_inner_solver == InnerSolver::kQuasiNewton;
-  if (quasi_newton && problem.solver.formulation == Formulation::kLifted) {
-    throw InputError(problem.source +
-                     ": solver.dirtrel_inner_solver (--inner_solver) quasi_newton needs the "
-                     "reduced formulation: set solver.formulation (--formulation) to reduced "
-                     "or auto, or choose another inner solver");
-  }
   const Formulation formulation = problem.solver.formulation == Formulation::kAuto
                                       ? (quasi_newton ? Formulation::kReduced
                                                       : ChooseFormulation(problem, *robot))
@@ -265,6 +259,14 @@ void EvaluateFeedbackAndFunnel(const Problem& problem, const RobotModel& robot,
 Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
                const SolveOptions& options, const OuterIterationCallback& on_iteration) {
   const auto start = std::chrono::steady_clock::now();
+  if (problem.method == Method::kDirtrel &&
+      problem.solver.dirtrel_inner_solver == InnerSolver::kQuasiNewton &&
+      problem.solver.formulation == Formulation::kLifted) {
+    throw InputError(problem.source +
+                     ": solver.dirtrel_inner_solver (--inner_solver) quasi_newton needs the "
+                     "reduced formulation: set solver.formulation (--formulation) to reduced "
+                     "or auto, or choose another inner solver");
+  }
   TrajectoryVariables vars = options.initial_guess ? *options.initial_guess
                                                    : LinearInitialGuess(problem, *robot);
   CheckDynamicsFinite(problem, *robot, vars,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <ceres/crs_matrix.h>
 #include <gtest/gtest.h>
 
 #include "solver/optimizer/damped_bfgs.h"

@@ -91,7 +91,8 @@ DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel>
       out.iterations = s.iterations();
       out.converged = s.converged;
       if (s.failed && s.iterations() == 0) out.failure = s.message;
-      out.message = s.message + " (" + std::to_string(s.damped_updates) + " damped, " +
+      out.message = s.message + " (" + std::to_string(s.successful_steps) + " accepted, " +
+                    std::to_string(s.damped_updates) + " damped and " +
                     std::to_string(s.skipped_updates) + " skipped BFGS updates)";
       return out;
     };

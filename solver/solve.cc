@@ -190,7 +190,7 @@ DirtrelRun RunLiftedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> 
     inner_iterations += run.result.inner_iterations;
     seconds += run.result.seconds;
     stages.push_back(ToString(inner));
-    const bool stalled = run.result.status == "stalled";
+    const bool stalled = run.result.status == OuterLoopStatus::kStalled;
     if (stage == 1 || EndsAtLeastAsWell(run, best, al.tolerance)) {
       best = std::move(run);
       best_vars = *vars;
@@ -329,7 +329,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     s.kkt_complementarity = r.kkt.complementarity;
   }
   s.converged = r.converged;
-  s.status = r.status;
+  s.status = r.StatusText();
   s.outer_iterations = r.outer_iterations;
   s.inner_iterations = r.inner_iterations;
   s.history.insert(s.history.end(), r.history.begin(), r.history.end());

@@ -69,7 +69,7 @@ TEST(AugmentedLagrangianStall, StopsAfterThreeOuterIterationsAtMaxRho) {
   const AugmentedLagrangianResult r = SolveAugmentedLagrangian(&f.p, o, nullptr);
   // rho = 10, 100 in the first two solves (violation 2 > eta: rho grows); 1e3 from the
   // third on, which is the first stalled iteration; the third stalled one is the fifth.
-  EXPECT_EQ(r.status, "stalled");
+  EXPECT_EQ(r.status, OuterLoopStatus::kStalled);
   EXPECT_EQ(r.outer_iterations, 5);
   EXPECT_FALSE(r.converged);
   EXPECT_NEAR(r.violation.max(), 2.0, 1e-2);  // the compromise x = 2; multipliers move it
@@ -81,7 +81,7 @@ TEST(AugmentedLagrangianStall, WithoutTheExitRunsTheWholeBudget) {
   o.max_rho = 1e3;
   o.max_outer_iterations = 8;
   const AugmentedLagrangianResult r = SolveAugmentedLagrangian(&f.p, o, nullptr);
-  EXPECT_EQ(r.status, "max_iterations");
+  EXPECT_EQ(r.status, OuterLoopStatus::kMaxIterations);
   EXPECT_EQ(r.outer_iterations, 8);
 }
 
@@ -97,7 +97,7 @@ TEST(AugmentedLagrangianStall, FeasibleButUnconvergedInnerSolvesCountAsStalled) 
   const AugmentedLagrangianResult r = SolveAugmentedLagrangian(&p, o, nullptr);
   // No constraint: the violation is 0 after every solve, and one LM step from (-1.2, 1) does
   // not reach a Ceres convergence test, so the first two outer iterations both stall.
-  EXPECT_EQ(r.status, "stalled");
+  EXPECT_EQ(r.status, OuterLoopStatus::kStalled);
   EXPECT_EQ(r.outer_iterations, 2);
 }
 

@@ -98,7 +98,7 @@ TEST(InfeasibilityDetector, OuterLoopStopsAndListsBothEqualities) {
   const AugmentedLagrangianResult r = SolveAugmentedLagrangian(&p, o, nullptr);
   // rho = 10, 100, 1e3, 1e4 over the first four solves (violation 2 > eta each time): 1000x
   // growth with a flat violation, so the fourth is the last.
-  EXPECT_EQ(r.status, "infeasible");
+  EXPECT_EQ(r.status, OuterLoopStatus::kInfeasible);
   EXPECT_EQ(r.outer_iterations, 4);
   EXPECT_FALSE(r.converged);
   ASSERT_EQ(r.unmet.size(), 2u);

@@ -33,7 +33,7 @@ std::unique_ptr<Solved> SolveDoubleIntegrator() {
   AddDirtranTerms(s->p.problem, s->p.robot, &s->vars, s->pp.get());
   const AugmentedLagrangianResult r =
       SolveAugmentedLagrangian(s->pp.get(), OuterLoopOptions(s->p.problem), nullptr);
-  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_TRUE(r.converged) << r.StatusText();
   return s;
 }
 

@@ -32,6 +32,41 @@ double MaxAbsDifference(const std::vector<double>& a, const std::vector<double>&
 
 }  // namespace
 
+const char* ToString(OuterLoopStatus status) {
+  switch (status) {
+    case OuterLoopStatus::kConverged:
+      return "converged";
+    case OuterLoopStatus::kMaxIterations:
+      return "max_iterations";
+    case OuterLoopStatus::kStalled:
+      return "stalled";
+    case OuterLoopStatus::kInfeasible:
+      return "infeasible";
+    case OuterLoopStatus::kInterrupted:
+      return "interrupted";
+    case OuterLoopStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+const char* ToString(OuterPhase phase) {
+  switch (phase) {
+    case OuterPhase::kFeasibility:
+      return "feasibility";
+    case OuterPhase::kOptimality:
+      return "optimality";
+    case OuterPhase::kBarrier:
+      return "barrier";
+  }
+  return "unknown";
+}
+
+std::string AugmentedLagrangianResult::StatusText() const {
+  if (status == OuterLoopStatus::kFailed) return "failed: " + failure;
+  return ToString(status);
+}
+
 bool AtLeastAsGood(double violation_a, double objective_a, double violation_b,
                    double objective_b, double tolerance) {
   const double a = std::max(violation_a, tolerance), b = std::max(violation_b, tolerance);
@@ -70,7 +105,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   ceres::Problem& problem = pp->problem();
   AugmentedLagrangianResult result;
 
-  enum class Phase { kFeasibility, kOptimality, kBarrier };
+  using Phase = OuterPhase;
   Phase phase = options.feasibility_phase ? Phase::kFeasibility : Phase::kOptimality;
   pp->SetPenalty(options.initial_rho);
   double rho = options.initial_rho;  // the largest block penalty
@@ -92,7 +127,8 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   {
     const ViolationReport v0 = pp->Violation();
     if (v0.evaluation_failed) {
-      result.status = "failed: could not evaluate " + v0.worst + " at the initial guess";
+      result.status = OuterLoopStatus::kFailed;
+      result.failure = "could not evaluate " + v0.worst + " at the initial guess";
       result.violation = v0;
       return result;
     }
@@ -160,7 +196,8 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     result.inner_iterations += inner;
     result.outer_iterations = outer;
     if (!failure.empty()) {
-      result.status = "failed: " + failure;
+      result.status = OuterLoopStatus::kFailed;
+      result.failure = failure;
       break;
     }
 
@@ -170,9 +207,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
 
     OuterIterationRecord record;
     record.iteration = outer;
-    record.phase = phase == Phase::kFeasibility ? "feasibility"
-                   : phase == Phase::kOptimality ? "optimality"
-                                                 : "barrier";
+    record.phase = ToString(phase);
     record.cost = objective;
     record.max_violation = v.max();
     record.rho = phase == Phase::kBarrier ? state.mu : rho;
@@ -208,13 +243,13 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     }
 
     if (StopRequested()) {
-      result.status = "interrupted";
+      result.status = OuterLoopStatus::kInterrupted;
       break;
     }
     if (options.detect_infeasibility && phase != Phase::kBarrier) {
       infeasibility.Observe(static_cast<int>(phase), vmax, rho, inner_converged);
       if (infeasibility.Infeasible()) {
-        result.status = "infeasible";
+        result.status = OuterLoopStatus::kInfeasible;
         result.infeasible_rho_from = infeasibility.WindowStartRho();
         result.infeasible_rho_to = infeasibility.WindowEndRho();
         break;
@@ -260,7 +295,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     if (phase != Phase::kFeasibility && vmax <= options.tolerance && inner_converged &&
         barrier_done && complementary) {
       result.converged = true;
-      result.status = "converged";
+      result.status = OuterLoopStatus::kConverged;
       best = current;
       break;
     }
@@ -268,7 +303,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
       const bool stalled = barrier_done && (vmax <= options.tolerance || rho >= options.max_rho);
       stalled_iterations = stalled ? stalled_iterations + 1 : 0;
       if (stalled_iterations >= options.stall_outer_iterations) {
-        result.status = "stalled";
+        result.status = OuterLoopStatus::kStalled;
         break;
       }
     }
@@ -290,13 +325,12 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
       pp->UpdateMultipliers();
     }
   }
-  if (result.status.empty()) result.status = "max_iterations";
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
   result.kkt = MeasureKktResidual(pp);
   result.failed_evaluations = pp->failures().count();
   result.last_failed_evaluation = pp->failures().Last();
-  if (result.status == "infeasible") result.unmet = pp->UnmetConstraints(options.tolerance);
+  if (result.status == OuterLoopStatus::kInfeasible) result.unmet = pp->UnmetConstraints(options.tolerance);
   result.objective = pp->Objective();
   result.seconds = elapsed();
   return result;

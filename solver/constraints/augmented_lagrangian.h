@@ -91,10 +91,22 @@ struct AugmentedLagrangianOptions {
   double parameter_tolerance = 1e-12;
 };
 
+// How the outer loop ended (the header comment above says when each happens).
+enum class OuterLoopStatus { kConverged, kMaxIterations, kStalled, kInfeasible, kInterrupted,
+                             kFailed };
+// The outer loop's phases (above).
+enum class OuterPhase { kFeasibility, kOptimality, kBarrier };
+// The names solution.json and the progress lines use: "converged", "max_iterations",
+// "stalled", "infeasible", "interrupted", "failed"; "feasibility", "optimality", "barrier".
+const char* ToString(OuterLoopStatus status);
+const char* ToString(OuterPhase phase);
+
 struct AugmentedLagrangianResult {
   bool converged = false;
-  std::string status;  // converged | max_iterations | stalled | infeasible | interrupted |
-                       // failed: <reason>
+  OuterLoopStatus status = OuterLoopStatus::kMaxIterations;
+  std::string failure;  // kFailed: why
+  // ToString(status), or "failed: <failure>".
+  std::string StatusText() const;
   int outer_iterations = 0;
   int inner_iterations = 0;
   double seconds = 0.0;

@@ -412,13 +412,22 @@ class ProblemChecker {
       if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
         Fail(field + ".radius", "is " + Num(o.radius) + "; give a positive radius");
       }
-      const int last = o.last_knot == -1 ? n - 1 : o.last_knot;
-      if (o.first_knot < 0 || o.first_knot > n - 1 || last < o.first_knot || last > n - 1) {
-        Fail(field + ".knots",
-             "[" + std::to_string(o.first_knot) + ", " + std::to_string(o.last_knot) +
-                 "] is not a knot range of " + std::to_string(n) +
-                 " knots; give [first, last] with 0 <= first <= last <= " + std::to_string(n - 1) +
-                 " (negative counts from the end)");
+      // As written (before FillRobotDefaults) or resolved: the same check.
+      const int first = ResolveKnotIndex(o.first_knot, n), last = ResolveKnotIndex(o.last_knot, n);
+      for (const auto& [written, resolved] : {std::make_pair(o.first_knot, first),
+                                              std::make_pair(o.last_knot, last)}) {
+        if (resolved < 0) {
+          Fail(field + ".knots", "knot " + std::to_string(written) +
+                                     " is out of range for knots: " + std::to_string(n) +
+                                     "; use 0.." + std::to_string(n - 1) + ", or -" +
+                                     std::to_string(n) +
+                                     "..-1 counting from the end (-1 is the last knot)");
+        }
+      }
+      if (first > last) {
+        Fail(field + ".knots", "first knot " + std::to_string(first) + " comes after last knot " +
+                                   std::to_string(last) +
+                                   "; give [first, last] with first <= last");
       }
     }
   }

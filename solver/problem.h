@@ -88,12 +88,23 @@ struct Bounds {
 };
 
 // The circular (cylindrical) obstacle (x[ix] - cx)^2 + (x[iy] - cy)^2 >= r^2 at knots
-// first_knot..last_knot (0-based, inclusive). Written g = |p - c|^2 - r^2 >= 0.
+// first_knot..last_knot (inclusive). Written g = |p - c|^2 - r^2 >= 0.
+//
+// The range is kept as the problem file writes it, 0..N-1 or -N..-1 counting from the end
+// (-1 = N - 1), until N is final (after command-line overrides); FillRobotDefaults
+// (problem_defaults.h) then resolves it to 0-based indices with ResolveKnotIndex.
 struct CircleObstacle {
   int ix = 0, iy = 1;
   double cx = 0, cy = 0, radius = 0;
-  int first_knot = 0, last_knot = -1;  // -1: the last knot
+  int first_knot = 0, last_knot = -1;  // default: every knot
 };
+
+// A knot index as written (0..N-1, or -N..-1 counting from the end) -> its 0-based index for
+// N = `knots`; -1 when it is neither (out of range).
+inline int ResolveKnotIndex(int written, int knots) {
+  const int resolved = written < 0 ? knots + written : written;
+  return resolved >= 0 && resolved < knots ? resolved : -1;
+}
 
 // TVLQR weights (paper eq. 13).
 struct LqrWeights {

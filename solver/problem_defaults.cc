@@ -10,6 +10,15 @@ void FillBounds(int n, Bounds* b) {
 
 }  // namespace
 
+void ResolveKnotRanges(Problem* p) {
+  for (CircleObstacle& o : p->obstacles) {
+    for (int* knot : {&o.first_knot, &o.last_knot}) {
+      const int resolved = ResolveKnotIndex(*knot, p->knots);
+      if (resolved >= 0) *knot = resolved;
+    }
+  }
+}
+
 void FillRobotDefaults(const RobotModel& robot, Problem* p) {
   const int nx = robot.NumStates(), nu = robot.NumInputs();
   if (p->robust.defined && p->robust.E1.size() == 0) p->robust.E1 = Eigen::MatrixXd::Zero(nx, nx);
@@ -18,6 +27,7 @@ void FillRobotDefaults(const RobotModel& robot, Problem* p) {
   if (p->terminal.enabled && p->terminal.x_ref.size() == 0) p->terminal.x_ref = p->goal;
   FillBounds(nu, &p->input_bounds);
   FillBounds(nx, &p->state_bounds);
+  ResolveKnotRanges(p);
 }
 
 }  // namespace dirtrel

@@ -18,6 +18,7 @@
 #include "plugins/loader.h"
 #include "solver/error.h"
 #include "solver/io/problem_file.h"
+#include "solver/prepare_problem.h"
 #include "solver/problem.h"
 #include "solver/problem_defaults.h"
 #include "solver/problem_validation.h"
@@ -200,8 +201,12 @@ TEST(ProblemFileTest, ObstacleExpandsMatrixParametersInRowMajorOrder) {
   EXPECT_EQ(o.radius, 0.4);
   EXPECT_EQ(o.ix, 0);
   EXPECT_EQ(o.iy, 1);
-  EXPECT_EQ(o.first_knot, 0);  // default: every knot, resolved against knots: 41
-  EXPECT_EQ(o.last_knot, 40);
+  EXPECT_EQ(o.first_knot, 0);  // default: every knot, [0, -1] until N is final
+  EXPECT_EQ(o.last_knot, -1);
+  Problem resolved = p;
+  ResolveKnotRanges(&resolved);  // against knots: 41
+  EXPECT_EQ(resolved.obstacles[0].first_knot, 0);
+  EXPECT_EQ(resolved.obstacles[0].last_knot, 40);
 }
 
 TEST(ProblemFileTest, ShippedProblemsValidateAgainstTheirRobots) {
@@ -299,18 +304,44 @@ TEST(ProblemFileTest, NegativeObstacleKnotsCountFromTheEnd) {
   const std::string obstacle =
       "  obstacles:\n    - {center: [0.5, 0.2], radius: 0.3, states: [0, 1], knots: [1, -2]}\n";
   const std::string text = Minimal("constraints:\n", "constraints:\n" + obstacle);
-  const Problem p = ParseProblemYaml(text, "inline.yaml").problem;
+  Problem p = ParseProblemYaml(text, "inline.yaml").problem;
   ASSERT_EQ(p.obstacles.size(), 1u);
+  EXPECT_EQ(p.obstacles[0].first_knot, 1);  // as written
+  EXPECT_EQ(p.obstacles[0].last_knot, -2);
+  ResolveKnotRanges(&p);
   EXPECT_EQ(p.obstacles[0].first_knot, 1);
   EXPECT_EQ(p.obstacles[0].last_knot, 49);  // N - 2 for N = 51
 
   std::string out_of_range = text;
   out_of_range.replace(out_of_range.find("[1, -2]"), 7, "[1, -52]");
-  const std::string message = InputErrorOf([&] { ParseProblemYaml(out_of_range, "inline.yaml"); });
+  const std::string message = InputErrorOf([&] { ParseAndValidatePendulum(out_of_range); });
   EXPECT_NE(message.find("inline.yaml:8: field 'constraints.obstacles[0].knots': knot -52 is "
                          "out of range for knots: 51"),
             std::string::npos)
       << message;
+
+  std::string reversed = text;
+  reversed.replace(reversed.find("[1, -2]"), 7, "[-2, 1]");
+  const std::string reversed_message = InputErrorOf([&] { ParseAndValidatePendulum(reversed); });
+  EXPECT_NE(reversed_message.find("field 'constraints.obstacles[0].knots': first knot 49 comes "
+                                  "after last knot 1"),
+            std::string::npos)
+      << reversed_message;
+}
+
+// The range is resolved against the final N, not the file's: overriding knots (as
+// dirtrel_solve --knots does) before PrepareProblem moves a range counted from the end with it.
+TEST(ProblemFileTest, ObstacleKnotsFollowAnOverriddenKnotCount) {
+  const std::string obstacle =
+      "  obstacles:\n    - {center: [0.5, 0.2], radius: 0.3, states: [0, 1], knots: [-5, -1]}\n";
+  ProblemFile file =
+      ParseProblemYaml(Minimal("constraints:\n", "constraints:\n" + obstacle), "inline.yaml");
+  ASSERT_EQ(file.problem.knots, 51);
+  file.problem.knots = 31;
+  const PreparedProblem prepared = PrepareProblem(std::move(file), {DIRTREL_PLUGIN_DIR});
+  ASSERT_EQ(prepared.problem.obstacles.size(), 1u);
+  EXPECT_EQ(prepared.problem.obstacles[0].first_knot, 31 - 5);
+  EXPECT_EQ(prepared.problem.obstacles[0].last_knot, 31 - 1);
 }
 
 TEST(ProblemFileTest, FixedTimeExcludesMinAndMax) {

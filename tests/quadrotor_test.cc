@@ -298,9 +298,10 @@ TEST(QuadrotorTest, ForestProblemFilesDifferOnlyInMethodAndGustSet) {
       EXPECT_EQ(o.radius, trees[k].second) << "tree " << k;
       EXPECT_EQ(o.ix, 0);
       EXPECT_EQ(o.iy, 1);
-      // Every knot but the two fixed ends (the paper's knots 2..N-1).
+      // Every knot but the two fixed ends (the paper's knots 2..N-1): [1, -2] as written.
       EXPECT_EQ(o.first_knot, 1);
-      EXPECT_EQ(o.last_knot, 59);
+      EXPECT_EQ(o.last_knot, -2);
+      EXPECT_EQ(ResolveKnotIndex(o.last_knot, p->knots), 59);
     }
     // Everything but the method and D is the DIRTRAN file's.
     EXPECT_EQ(p->running.Q, dirtran.running.Q);

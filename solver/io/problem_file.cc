@@ -421,21 +421,7 @@ void ParseBounds(Reader* reader, const YAML::Node& node, const std::string& path
   }
 }
 
-// A knot index as written (negative counts from the end) -> 0-based index in 0..N-1.
-int ResolveKnot(Reader* reader, const YAML::Node& at, const std::string& field, int index,
-                int knots) {
-  const int resolved = index < 0 ? knots + index : index;
-  if (knots >= 2 && (resolved < 0 || resolved > knots - 1)) {
-    reader->FailField(at, field,
-                      "knot " + std::to_string(index) +
-                          " is out of range for knots: " + std::to_string(knots) + "; use 0.." +
-                          std::to_string(knots - 1) + ", or -" + std::to_string(knots) +
-                          "..-1 counting from the end (-1 is the last knot)");
-  }
-  return resolved;
-}
-
-void ParseObstacles(Reader* reader, const YAML::Node& node, int knots, Problem* problem) {
+void ParseObstacles(Reader* reader, const YAML::Node& node, Problem* problem) {
   const std::string path = "constraints.obstacles";
   const std::string example = "{center: [0.5, 0.2], radius: 0.3, states: [0, 1]}";
   if (!node.IsSequence()) {
@@ -465,20 +451,11 @@ void ParseObstacles(Reader* reader, const YAML::Node& node, int knots, Problem* 
                                     "states: [0, 1] (the state indices of "
                                     "the circle's two coordinates)"),
                     section.Field("states"), "[0, 1]");
-    obstacle.first_knot = 0;
-    obstacle.last_knot = knots - 1;
     if (section.Has("knots")) {
-      const YAML::Node range = section.Get("knots");
-      const std::string range_field = section.Field("knots");
-      const auto [first, last] = IntegerPair(reader, range, range_field, "[1, -2]");
-      obstacle.first_knot = ResolveKnot(reader, range, range_field, first, knots);
-      obstacle.last_knot = ResolveKnot(reader, range, range_field, last, knots);
-      if (knots >= 2 && obstacle.first_knot > obstacle.last_knot) {
-        reader->FailField(range, range_field,
-                          "first knot " + std::to_string(obstacle.first_knot) +
-                              " comes after last knot " + std::to_string(obstacle.last_knot) +
-                              "; give [first, last] with first <= last");
-      }
+      // As written: N may still change (--knots), so FillRobotDefaults resolves the range and
+      // ValidateProblem checks it.
+      std::tie(obstacle.first_knot, obstacle.last_knot) =
+          IntegerPair(reader, section.Get("knots"), section.Field("knots"), "[1, -2]");
     }
     problem->obstacles.push_back(obstacle);
   }
@@ -505,7 +482,7 @@ void ParseConstraints(Reader* reader, const YAML::Node& node, Problem* problem) 
                 &problem->state_bounds);
   }
   if (section.Has("obstacles")) {
-    ParseObstacles(reader, section.Get("obstacles"), problem->knots, problem);
+    ParseObstacles(reader, section.Get("obstacles"), problem);
   }
 }
 

@@ -34,8 +34,9 @@
 //            row, in document order with the other parameters (the `linear` robot's A, B, G).
 //
 // Defaults filled here (the file alone determines them): running/terminal x_ref = goal;
-// robust Ql, Rl, QNl = lqr Q, R, QN (copies); an obstacle's knots [first, last], where negative
-// indices count from the end (-1 = N - 1), are resolved against `knots`; absent -> all knots.
+// robust Ql, Rl, QNl = lqr Q, R, QN (copies). An obstacle's knots [first, last] stay as written
+// (negative indices count from the end, -1 = N - 1; absent: [0, -1], every knot), since `knots`
+// may still be overridden; FillRobotDefaults (solver/problem_defaults.h) resolves them.
 // Defaults that need the robot's dimensions are left empty (running.u_ref -> zeros, robust.E1
 // -> zeros, absent bounds -> unbounded; see solver/problem_validation.h).
 //

@@ -66,9 +66,10 @@ PathReport CheckPath(const PathConstraints& c, const ClosedLoopTrajectory& run,
     const bool at_knot = k % substeps == 0;
     for (size_t o = 0; o < c.obstacles.size(); ++o) {
       const CircleObstacle& ob = c.obstacles[o];
-      const int last = ob.last_knot < 0 ? c.knots - 1 : ob.last_knot;
-      const bool in_range = at_knot ? interval >= ob.first_knot && interval <= last
-                                    : interval >= ob.first_knot && interval + 1 <= last;
+      const int first = ResolveKnotIndex(ob.first_knot, c.knots);
+      const int last = ResolveKnotIndex(ob.last_knot, c.knots);
+      const bool in_range = at_knot ? interval >= first && interval <= last
+                                    : interval >= first && interval + 1 <= last;
       if (!in_range) continue;
       r.checked_anything = true;
       const double clearance = std::hypot(x[ob.ix] - ob.cx, x[ob.iy] - ob.cy) - ob.radius;

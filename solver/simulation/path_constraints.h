@@ -31,7 +31,7 @@ namespace dirtrel {
 struct PathConstraints {
   Bounds state_bounds, input_bounds;  // empty: none
   std::vector<CircleObstacle> obstacles;
-  int knots = 0;                      // of the plan (resolves last_knot = -1)
+  int knots = 0;                      // of the plan (resolves the obstacles' knot ranges)
   double tolerance = 1e-6;
 };
 

@@ -100,10 +100,6 @@ void ApplyFlags(dirtrel::Problem* p) {
       throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
                        std::to_string(dirtrel::kMaxKnots));
     }
-    for (auto& o : p->obstacles) {
-      // Knot ranges that ended at the last knot keep ending there.
-      if (o.last_knot == p->knots - 1) o.last_knot = FLAGS_knots - 1;
-    }
     p->knots = FLAGS_knots;
   }
   if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {

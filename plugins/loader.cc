@@ -10,6 +10,7 @@
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 
+#include "common/join.h"
 #include "plugins/elf_symbol_probe.h"
 
 namespace dirtrel {
@@ -48,12 +49,6 @@ std::vector<fs::path> PluginFiles(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out.empty() ? "(none)" : out;
 }
 
 }  // namespace
@@ -156,7 +151,8 @@ std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
   std::vector<std::string> names;
   for (const auto& listing : all) names.push_back(listing.name + " (" + listing.path + ")");
   std::string message = "no robot named '" + name + "' in the plugin search path [" +
-                        Join(search_path) + "]. Robots available: " + Join(names) +
+                        Join(search_path, "(none)") + "]. Robots available: " +
+                        Join(names, "(none)") +
                         ". Check the name in the problem file, or point --plugin_dir (or $" +
                         kRobotPathEnvironmentVariable + ") at the directory of its plugin.";
   if (!problems.empty()) message += " Plugins that failed to load: " + Join(problems);

@@ -11,6 +11,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/join.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
 #include "solver/io/format_number.h"
@@ -143,12 +144,6 @@ std::string Num(double value) { return FormatNumber(value); }
 
 // "1 entry", "2 entries".
 std::string Entries(Eigen::Index n) { return std::to_string(n) + (n == 1 ? " entry" : " entries"); }
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out;
-}
 
 // "path.to[3].field" -> "path.to[3]" -> "path.to" -> "path" -> "".
 std::string ParentField(const std::string& field) {

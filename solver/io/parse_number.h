@@ -1,25 +1,23 @@
-// The one number parser for flag and list values ("1.2", "-inf", "3e-2"): the whole text must
-// be a number for strtod, in range, and not NaN. Infinities are accepted; callers that need a
-// finite value check std::isfinite themselves (an input bound may be -inf, a mass may not).
+// The one number syntax of problem files and of command-line values (--set=m=1.2,
+// --sweep=mu:0:0.5:0.001, --u_lower=-3):
+//
+//   decimal     1.5, -2e-3, +4, .5
+//   infinity    .inf, -.inf (YAML's spelling), inf, -inf
+//   pi          [-][k*]pi[/k]: pi, -pi, 2*pi, pi/2, -pi/2 (pi is M_PI exactly; 2*pi and pi/2
+//               are exact as well)
+//
+// Blanks around the text are ignored. Refused: everything else, including NaN, hexadecimal
+// (0x10) and a decimal that overflows to infinity (1e999). Callers that need a finite value
+// check std::isfinite themselves (an input bound may be -inf, a mass may not).
 #ifndef DIRTREL_SOLVER_IO_PARSE_NUMBER_H_
 #define DIRTREL_SOLVER_IO_PARSE_NUMBER_H_
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <string>
 
 namespace dirtrel {
 
-inline bool ParseWholeNumber(const std::string& text, double* out) {
-  if (text.empty()) return false;
-  char* rest = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &rest);
-  if (*rest != '\0' || errno == ERANGE || std::isnan(value)) return false;
-  *out = value;
-  return true;
-}
+// Parses `text` (see above) into *out; returns false, leaving *out alone, if it is not a number.
+bool ParseNumber(const std::string& text, double* out);
 
 }  // namespace dirtrel
 

@@ -7,14 +7,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -22,21 +19,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/join.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
 #include "solver/io/bounded_file.h"
+#include "solver/io/parse_number.h"
 
 namespace dirtrel {
 namespace {
 
 // "1 entry", "2 entries".
 std::string Entries(size_t n) { return std::to_string(n) + (n == 1 ? " entry" : " entries"); }
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
-  return out;
-}
 
 // Levenshtein distance, case-insensitive: for "did you mean" hints.
 int EditDistance(const std::string& a, const std::string& b) {
@@ -62,43 +55,6 @@ std::string Kind(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsSequence()) return "a list";
   return "a map";
-}
-
-// Parses the number syntax of problem files: a decimal number, YAML's .inf / -.inf, or
-// [-][k*]pi[/k]. Returns false for anything else (including NaN).
-bool ParseNumberText(const std::string& raw, double* out) {
-  const size_t begin = raw.find_first_not_of(" \t");
-  const size_t end = raw.find_last_not_of(" \t");
-  if (begin == std::string::npos) return false;
-  const std::string text = raw.substr(begin, end - begin + 1);
-
-  static const std::regex kInf(R"(([-+]?)\.(inf|Inf|INF))");
-  static const std::regex kDecimal(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-  static const std::regex kPi(
-      R"((-?)\s*(?:(\d+\.?\d*|\.\d+)\s*\*\s*)?pi(?:\s*/\s*(\d+\.?\d*|\.\d+))?)");
-  std::smatch match;
-  if (std::regex_match(text, match, kInf)) {
-    *out = match[1] == "-" ? -std::numeric_limits<double>::infinity()
-                           : std::numeric_limits<double>::infinity();
-    return true;
-  }
-  if (std::regex_match(text, kDecimal)) {
-    errno = 0;
-    const double value = std::strtod(text.c_str(), nullptr);
-    if (errno == ERANGE && std::isinf(value)) return false;  // overflow
-    *out = value;
-    return true;
-  }
-  if (std::regex_match(text, match, kPi)) {
-    const double factor = match[2].matched ? std::strtod(match[2].str().c_str(), nullptr) : 1.0;
-    const double divisor = match[3].matched ? std::strtod(match[3].str().c_str(), nullptr) : 1.0;
-    if (divisor == 0.0) return false;
-    // factor = divisor = 1 gives M_PI exactly; powers of two stay exact.
-    const double value = factor * M_PI / divisor;
-    *out = match[1] == "-" ? -value : value;
-    return true;
-  }
-  return false;
 }
 
 class Reader {
@@ -151,7 +107,7 @@ class Reader {
 
   double Number(const YAML::Node& node, const std::string& field) const {
     double value = 0.0;
-    if (!node.IsScalar() || !ParseNumberText(node.Scalar(), &value)) {
+    if (!node.IsScalar() || !ParseNumber(node.Scalar(), &value)) {
       FailField(node, field,
                 Kind(node) +
                     " is not a number; write a decimal number (1.5, -2e-3, .inf, "
@@ -163,7 +119,7 @@ class Reader {
 
   int Integer(const YAML::Node& node, const std::string& field) const {
     double value = 0.0;
-    if (!node.IsScalar() || !ParseNumberText(node.Scalar(), &value) || !std::isfinite(value) ||
+    if (!node.IsScalar() || !ParseNumber(node.Scalar(), &value) || !std::isfinite(value) ||
         value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max()) {
       FailField(node, field, "expected a whole number, got " + Kind(node));
     }

@@ -24,7 +24,7 @@ Eigen::VectorXd ParseNumbers(const std::string& list, const std::string& what,
     const size_t comma = list.find(',', start);
     const std::string item = list.substr(start, comma == std::string::npos ? comma : comma - start);
     double v = 0.0;
-    if (!ParseWholeNumber(item, &v) || !std::isfinite(v)) {
+    if (!ParseNumber(item, &v) || !std::isfinite(v)) {
       throw InputError(Usage(what, text) + "; '" + item + "' is not a number");
     }
     values.push_back(v);

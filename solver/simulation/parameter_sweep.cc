@@ -16,8 +16,8 @@ double Round12(double v) {
   return std::strtod(text, nullptr);
 }
 
-bool ParseNumber(const std::string& text, double* out) {
-  return ParseWholeNumber(text, out) && std::isfinite(*out);
+bool ParseFiniteNumber(const std::string& text, double* out) {
+  return ParseNumber(text, out) && std::isfinite(*out);
 }
 
 }  // namespace
@@ -41,8 +41,8 @@ SweepRange ParseSweepRange(const std::string& text, const std::string& what) {
   if (parts.size() != 4 || parts[0].empty()) throw InputError(usage);
   SweepRange r;
   r.parameter = parts[0];
-  if (!ParseNumber(parts[1], &r.start) || !ParseNumber(parts[2], &r.stop) ||
-      !ParseNumber(parts[3], &r.step)) {
+  if (!ParseFiniteNumber(parts[1], &r.start) || !ParseFiniteNumber(parts[2], &r.stop) ||
+      !ParseFiniteNumber(parts[3], &r.step)) {
     throw InputError(usage + " (start, stop and step must be numbers)");
   }
   if (!(r.step > 0.0)) throw InputError(usage + " (the step must be positive)");

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
+#include "common/join.h"
 #include "solver/error.h"
 #include "solver/io/parse_number.h"
 
@@ -17,12 +20,12 @@ std::string Trim(const std::string& s) {
 }
 
 std::string ParameterNames(const RobotModel& robot) {
-  std::string names;
+  std::vector<std::string> names;
   for (const ParameterInfo& p : robot.Parameters()) {
     if (p.name.find('[') != std::string::npos) continue;  // matrix entries: too many to list
-    names += (names.empty() ? "" : ", ") + p.name;
+    names.push_back(p.name);
   }
-  return names;
+  return Join(names);
 }
 
 }  // namespace
@@ -48,7 +51,7 @@ ParameterAssignments ParseParameterAssignments(const std::string& text, const st
     const std::string name = Trim(item.substr(0, eq));
     const std::string value_text = Trim(item.substr(eq + 1));
     double value = 0.0;
-    if (!ParseWholeNumber(value_text, &value) || !std::isfinite(value)) {
+    if (!ParseNumber(value_text, &value) || !std::isfinite(value)) {
       throw InputError(what + ": the value of '" + name + "' is '" + value_text +
                        "', not a finite number");
     }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "common/join.h"
 #include "solver/error.h"
 
 namespace dirtrel {
@@ -30,9 +31,8 @@ SuccessCriterion DefaultSuccessCriterion(const std::vector<std::string>& state_n
   const int angle = FindState(state_names, "theta");
   const int rate = FindState(state_names, "thetadot");
   if (angle < 0 || rate < 0) {
-    std::string names;
-    for (const auto& n : state_names) names += (names.empty() ? "" : ", ") + n;
-    throw InputError("success criterion: no states named 'theta' and 'thetadot' among [" + names +
+    throw InputError("success criterion: no states named 'theta' and 'thetadot' among [" +
+                     Join(state_names) +
                      "]; say which to judge with --angle_state and --rate_state");
   }
   SuccessCriterion c;

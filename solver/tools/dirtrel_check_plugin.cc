@@ -18,6 +18,7 @@
 
 #include <gflags/gflags.h>
 
+#include "common/join.h"
 #include "dirtrel/robot_model.h"
 #include "plugins/loader.h"
 #include "plugins/plugin_check.h"
@@ -44,12 +45,6 @@ constexpr const char* kUsage =
     "  dirtrel_check_plugin PATH... [--samples=N] [--seed=S] [--range=R] [--disturbance_range=R]\n"
     "exit codes: 0 pass, 1 a check failed, 2 bad input (missing file, not a plugin, bad flag)";
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out.empty() ? "(none)" : out;
-}
-
 // "PASS"/"FAIL" and one row of the table of checks.
 void Row(const char* check, bool pass, double error, double tolerance) {
   if (tolerance > 0) {
@@ -68,9 +63,9 @@ int CheckOne(const std::string& path) {
               dirtrel::kRobotAbiVersion);
   std::printf("  dimensions     nx = %d, nu = %d, nw = %d, nq = %d\n", r.NumStates(), r.NumInputs(),
               r.NumDisturbances(), r.NumConfigurations());
-  std::printf("  states         %s\n", Join(r.StateNames()).c_str());
-  std::printf("  inputs         %s\n", Join(r.InputNames()).c_str());
-  std::printf("  disturbances   %s\n", Join(r.DisturbanceNames()).c_str());
+  std::printf("  states         %s\n", dirtrel::Join(r.StateNames(), "(none)").c_str());
+  std::printf("  inputs         %s\n", dirtrel::Join(r.InputNames(), "(none)").c_str());
+  std::printf("  disturbances   %s\n", dirtrel::Join(r.DisturbanceNames(), "(none)").c_str());
   const std::vector<dirtrel::ParameterInfo> parameters = r.Parameters();
   std::printf("  parameters%s\n", parameters.empty() ? "     (none)" : "");
   for (const auto& p : parameters) {

@@ -34,6 +34,7 @@
 #include <Eigen/Eigenvalues>
 #include <gflags/gflags.h>
 
+#include "common/join.h"
 #include "plugins/loader.h"
 #include "solver/error.h"
 #include "solver/io/atomic_file.h"
@@ -116,7 +117,7 @@ std::vector<std::string> SplitList(const std::string& text) {
 
 double ParseDouble(const std::string& text, const std::string& what) {
   double v = 0.0;
-  if (!dirtrel::ParseWholeNumber(text, &v)) {
+  if (!dirtrel::ParseNumber(text, &v)) {
     throw InputError(what + ": '" + text + "' is not a number");
   }
   return v;
@@ -215,10 +216,8 @@ std::vector<int> ParseStates(const std::string& flag, const char* flag_name,
   for (const std::string& item : SplitList(flag)) {
     const int i = dirtrel::FindState(names, item);
     if (i < 0 || i >= static_cast<int>(names.size())) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw InputError(std::string("--") + flag_name + "=" + flag + ": no state '" + item +
-                       "'; the states are " + known + " (or give 0-based indices)");
+                       "'; the states are " + dirtrel::Join(names) + " (or give 0-based indices)");
     }
     out.push_back(i);
   }
@@ -674,10 +673,10 @@ int Run() {
   for (const Case& c : cases) {
     for (const std::string* name : {&sweep.parameter, &samples.parameter}) {  // both const
       if (!name->empty() && !dirtrel::HasParameter(*c.plant, *name)) {
-        std::string known;
-        for (const auto& p : c.plant->Parameters()) known += (known.empty() ? "" : ", ") + p.name;
+        std::vector<std::string> known;
+        for (const auto& p : c.plant->Parameters()) known.push_back(p.name);
         throw InputError("robot '" + c.plan.robot + "' has no parameter '" + *name +
-                         "' to sweep or sample; its parameters: " + known);
+                         "' to sweep or sample; its parameters: " + dirtrel::Join(known));
       }
     }
   }

@@ -16,6 +16,7 @@
 
 #include <gflags/gflags.h>
 
+#include "common/join.h"
 #include "plugins/loader.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
@@ -155,19 +156,13 @@ void PrintIteration(const dirtrel::OuterIterationRecord& r) {
   std::fflush(stdout);
 }
 
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? "(none)" : out;
-}
-
 void PrintRobot(const dirtrel::RobotModel& robot, const std::string& path) {
   std::printf("%s (nx %d, nu %d, nw %d)\n", robot.Name().c_str(), robot.NumStates(),
               robot.NumInputs(), robot.NumDisturbances());
   std::printf("  file          %s\n", path.c_str());
-  std::printf("  states        %s\n", JoinNames(robot.StateNames()).c_str());
-  std::printf("  inputs        %s\n", JoinNames(robot.InputNames()).c_str());
-  std::printf("  disturbances  %s\n", JoinNames(robot.DisturbanceNames()).c_str());
+  std::printf("  states        %s\n", dirtrel::Join(robot.StateNames(), "(none)").c_str());
+  std::printf("  inputs        %s\n", dirtrel::Join(robot.InputNames(), "(none)").c_str());
+  std::printf("  disturbances  %s\n", dirtrel::Join(robot.DisturbanceNames(), "(none)").c_str());
   const std::vector<dirtrel::ParameterInfo> parameters = robot.Parameters();
   std::printf("  parameters%s\n", parameters.empty() ? "    (none)" : "");
   for (const auto& p : parameters) {
@@ -180,7 +175,7 @@ void PrintRobot(const dirtrel::RobotModel& robot, const std::string& path) {
 // the order the loader searches it (the first robot of a name is the one a problem file gets).
 int ListRobots() {
   const std::vector<std::string> search_path = dirtrel::RobotSearchPath(FLAGS_plugin_dir);
-  std::printf("robot plugin search path: %s\n", JoinNames(search_path).c_str());
+  std::printf("robot plugin search path: %s\n", dirtrel::Join(search_path, "(none)").c_str());
   int count = 0;
   if (!FLAGS_robot_path.empty()) {
     PrintRobot(*dirtrel::LoadRobotFromFile(FLAGS_robot_path), FLAGS_robot_path);

@@ -16,7 +16,7 @@ PreparedProblem PrepareProblem(ProblemFile file, const std::vector<std::string>&
   out.robot = robot_path.empty() ? LoadRobot(out.problem.robot, search_path)
                                  : LoadRobotFromFile(robot_path);
   ApplyRobotParameters(out.problem, out.robot.get(), &out.lines);
-  FillRobotDefaults(*out.robot, &out.problem);
+  FillDefaults(*out.robot, &out.problem);
   ValidateProblem(out.problem, *out.robot, &out.lines);
   return out;
 }

@@ -1,5 +1,7 @@
-// Problem: what is asked. A plain struct, filled from a problem file (io/problem_file.h) and
-// checked against the robot (ValidateProblem) before anything is built from it.
+// Problem: what is asked. A plain struct, filled from a problem file (io/problem_file.h), its
+// defaults filled (FillDefaults, problem_defaults.h) and checked against the robot
+// (ValidateProblem, problem_validation.h) before anything is built from it. The enums' names
+// are in problem_names.h.
 //
 // Indices are 0-based here: knots x_0..x_{N-1}, inputs u_0..u_{N-2} (the paper's x_1..x_N and
 // u_1..u_{N-1}), one time step h for every interval, duration T = (N - 1) h.
@@ -37,20 +39,6 @@ constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before
 // (default) picks one per problem (ChooseFormulation, reduced/formulation_choice.h).
 enum class Formulation { kAuto, kReduced, kLifted };
 
-const char* ToString(Integrator integrator);
-const char* ToString(Method method);
-const char* ToString(RobustRule rule);
-const char* ToString(InequalityMethod method);
-const char* ToString(InnerSolver solver);
-const char* ToString(Formulation formulation);
-// Parse a name; return false if unknown.
-bool ParseIntegrator(const std::string& name, Integrator* out);
-bool ParseMethod(const std::string& name, Method* out);
-bool ParseRobustRule(const std::string& name, RobustRule* out);
-bool ParseInequalityMethod(const std::string& name, InequalityMethod* out);
-bool ParseInnerSolver(const std::string& name, InnerSolver* out);
-bool ParseFormulation(const std::string& name, Formulation* out);
-
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Duration T = (N - 1) h with min_duration <= T <= max_duration; equal bounds fix it.
@@ -65,7 +53,7 @@ struct TimeSpec {
 struct RunningCost {
   bool enabled = false;
   Eigen::MatrixXd Q, R;
-  Eigen::VectorXd x_ref, u_ref;
+  Eigen::VectorXd x_ref, u_ref;  // empty: the goal, zeros(nu) (FillDefaults)
   bool time_weighted = true;
 };
 
@@ -73,7 +61,7 @@ struct RunningCost {
 struct TerminalCost {
   bool enabled = false;
   Eigen::MatrixXd Q;
-  Eigen::VectorXd x_ref;
+  Eigen::VectorXd x_ref;  // empty: the goal (FillDefaults)
 };
 
 // Componentwise lower <= v <= upper; +-infinity where unbounded.
@@ -91,7 +79,7 @@ struct Bounds {
 // first_knot..last_knot (inclusive). Written g = |p - c|^2 - r^2 >= 0.
 //
 // The range is kept as the problem file writes it, 0..N-1 or -N..-1 counting from the end
-// (-1 = N - 1), until N is final (after command-line overrides); FillRobotDefaults
+// (-1 = N - 1), until N is final (after command-line overrides); FillDefaults
 // (problem_defaults.h) then resolves it to 0-based indices with ResolveKnotIndex.
 struct CircleObstacle {
   int ix = 0, iy = 1;
@@ -115,7 +103,9 @@ struct LqrWeights {
 // of the robust cost l_W (Algorithm 1).
 struct RobustSpec {
   bool defined = false;  // D given
-  Eigen::MatrixXd D, E1, Ql, Rl, QNl;
+  Eigen::MatrixXd D;
+  Eigen::MatrixXd E1;            // empty: zeros(nx, nx), no initial deviation (FillDefaults)
+  Eigen::MatrixXd Ql, Rl, QNl;   // empty: lqr.Q, lqr.R, lqr.QN (FillDefaults)
   RobustRule rule = RobustRule::kPaper;
   double weight = 1.0;  // multiplies l_W in the DIRTREL objective
 };
@@ -126,22 +116,30 @@ struct InitialGuess {
   double duration = 0.0;  // s; 0: the middle of the time bounds
 };
 
-struct SolverSettings {
-  double tolerance = 1e-6;        // max constraint violation at convergence
-  int max_outer_iterations = 40;  // augmented-Lagrangian iterations
-  int max_inner_iterations = 500; // Levenberg-Marquardt iterations per ceres::Solve
+// The augmented-Lagrangian outer loop's settings that a problem file sets (solver section).
+// The outer loop's options (AugmentedLagrangianOptions, constraints/augmented_lagrangian.h)
+// extend them, so that these defaults are the only ones.
+struct OuterLoopSettings {
+  double tolerance = 1e-6;         // max constraint violation at convergence
+  int max_outer_iterations = 40;   // augmented-Lagrangian iterations
+  int max_inner_iterations = 500;  // Levenberg-Marquardt iterations per inner solve
   int threads = 2;
   double initial_rho = 10.0;
-  // DIRTREL starts feasible (from DIRTRAN, with P and S by the exact recursions); a larger
-  // penalty keeps the robust cost from pulling the lifted defects open at the start.
-  double dirtrel_initial_rho = 100.0;
   double rho_growth = 10.0;
   double max_rho = 1e9;
   // Penalty growth when the violation did not fall enough: every block (global), or only the
   // blocks whose violation is above the threshold (per_block).
   bool per_block_penalty = false;
   InequalityMethod inequality_method = InequalityMethod::kPenalty;
-  double barrier_mu = 1e-2;       // initial barrier weight (barrier method)
+  double barrier_mu = 1e-2;  // initial barrier weight (barrier method)
+};
+
+// The problem file's solver section: the outer loop's settings and those of the transcription
+// and of DIRTREL.
+struct SolverSettings : OuterLoopSettings {
+  // DIRTREL starts feasible (from DIRTRAN, with P and S by the exact recursions); a larger
+  // penalty keeps the robust cost from pulling the lifted defects open at the start.
+  double dirtrel_initial_rho = 100.0;
   // The barrier is active where g < delta; delta = barrier_delta x the constraint's natural
   // scale (a quarter of a bound's range, 1 for a one-sided bound, r^2 for an obstacle).
   double barrier_delta = 1.0;

@@ -8,6 +8,11 @@ void FillBounds(int n, Bounds* b) {
   if (b->upper.size() == 0) b->upper = Eigen::VectorXd::Constant(n, kInfinity);
 }
 
+template <typename Value>
+void FillIfEmpty(const Value& value, Value* target) {
+  if (target->size() == 0) *target = value;
+}
+
 }  // namespace
 
 void ResolveKnotRanges(Problem* p) {
@@ -19,12 +24,19 @@ void ResolveKnotRanges(Problem* p) {
   }
 }
 
-void FillRobotDefaults(const RobotModel& robot, Problem* p) {
+void FillDefaults(const RobotModel& robot, Problem* p) {
   const int nx = robot.NumStates(), nu = robot.NumInputs();
-  if (p->robust.defined && p->robust.E1.size() == 0) p->robust.E1 = Eigen::MatrixXd::Zero(nx, nx);
-  if (p->running.enabled && p->running.u_ref.size() == 0) p->running.u_ref = Eigen::VectorXd::Zero(nu);
-  if (p->running.enabled && p->running.x_ref.size() == 0) p->running.x_ref = p->goal;
-  if (p->terminal.enabled && p->terminal.x_ref.size() == 0) p->terminal.x_ref = p->goal;
+  if (p->running.enabled) {
+    FillIfEmpty(p->goal, &p->running.x_ref);
+    FillIfEmpty<Eigen::VectorXd>(Eigen::VectorXd::Zero(nu), &p->running.u_ref);
+  }
+  if (p->terminal.enabled) FillIfEmpty(p->goal, &p->terminal.x_ref);
+  if (p->robust.defined) {
+    FillIfEmpty<Eigen::MatrixXd>(Eigen::MatrixXd::Zero(nx, nx), &p->robust.E1);
+    FillIfEmpty(p->lqr.Q, &p->robust.Ql);
+    FillIfEmpty(p->lqr.R, &p->robust.Rl);
+    FillIfEmpty(p->lqr.QN, &p->robust.QNl);
+  }
   FillBounds(nu, &p->input_bounds);
   FillBounds(nx, &p->state_bounds);
   ResolveKnotRanges(p);

@@ -6,7 +6,7 @@
 //   ProblemFile file = LoadProblemFile("data/problems/pendulum.yaml");
 //   std::shared_ptr<RobotModel> robot = LoadRobot(file.problem.robot, search_path);
 //   ApplyRobotParameters(file.problem, robot.get(), &file.lines);  // m, lc, ... in file order
-//   FillRobotDefaults(*robot, &file.problem);   // problem_defaults.h: sizes the empty defaults
+//   FillDefaults(*robot, &file.problem);        // problem_defaults.h: fills the empty defaults
 //   ValidateProblem(file.problem, *robot, &file.lines);             // dimensions, definiteness
 //
 // Parameters come first because they can change the dimensions (the `linear` robot takes nx, nu
@@ -24,11 +24,9 @@
 //   positive definite       lambda_min(M) > 0
 // Errors about definiteness report lambda_min.
 //
-// Validation accepts a problem before or after FillRobotDefaults (solver/problem_defaults.h):
-// empty means "default" in three places, and ValidateProblem checks only what is given:
-//   running.u_ref  empty -> zeros(nu)
-//   robust.E1      empty -> zeros(nx, nx)  (no initial deviation: S_1 has no columns)
-//   input_bounds, state_bounds  empty lower and upper -> unbounded
+// Validation accepts a problem before or after FillDefaults (solver/problem_defaults.h, which
+// lists every default that an empty field stands for: x_ref, u_ref, E1, Ql, Rl, QNl, bounds),
+// and checks only what is given; an obstacle knot range is checked as written or resolved.
 //
 // Allowed although odd: a problem with no cost term at all (a pure feasibility problem), and a
 // minimum-time weight with a fixed duration (T is constant, so the term does nothing).

@@ -10,6 +10,7 @@
 #include "solver/error.h"
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
+#include "solver/problem_names.h"
 #include "solver/reduced/formulation_choice.h"
 #include "solver/reduced/reduced_transcription.h"
 #include "solver/transcription/dirtrel_transcription.h"
@@ -185,18 +186,8 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
 }  // namespace
 
 AugmentedLagrangianOptions OuterLoopOptions(const Problem& problem) {
-  const SolverSettings& s = problem.solver;
   AugmentedLagrangianOptions o;
-  o.tolerance = s.tolerance;
-  o.max_outer_iterations = s.max_outer_iterations;
-  o.max_inner_iterations = s.max_inner_iterations;
-  o.threads = s.threads;
-  o.initial_rho = s.initial_rho;
-  o.rho_growth = s.rho_growth;
-  o.max_rho = s.max_rho;
-  o.per_block_penalty = s.per_block_penalty;
-  o.inequality_method = s.inequality_method;
-  o.barrier_mu = s.barrier_mu;
+  static_cast<OuterLoopSettings&>(o) = problem.solver;  // the file's settings, every one
   return o;
 }
 

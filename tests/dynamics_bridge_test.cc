@@ -22,6 +22,7 @@
 
 #include "plugins/loader.h"
 #include "solver/dynamics/integrator.h"
+#include "solver/problem_names.h"
 
 namespace dirtrel {
 namespace {

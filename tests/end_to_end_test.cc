@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/prepare_problem.h"
+#include "solver/problem_names.h"
 #include "solver/solve.h"
 
 namespace dirtrel {

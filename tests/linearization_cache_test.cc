@@ -16,6 +16,7 @@
 #include "solver/dynamics/linearization.h"
 #include "solver/linalg/row_major.h"
 #include "solver/lqr/tvlqr.h"
+#include "solver/problem_names.h"
 #include "tests/support/lifted_fixture.h"
 
 namespace dirtrel {

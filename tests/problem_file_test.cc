@@ -133,9 +133,9 @@ TEST(ProblemFileTest, PendulumHasTheValuesOfThePaperCode) {
   EXPECT_TRUE(p.robust.defined);
   EXPECT_EQ(p.robust.D, Eigen::MatrixXd::Constant(1, 1, 0.04));
   EXPECT_EQ(p.robust.E1.size(), 0);  // default zeros, left for the solver to size
-  EXPECT_EQ(p.robust.Ql, p.lqr.Q);   // defaults copied from lqr
-  EXPECT_EQ(p.robust.Rl, p.lqr.R);
-  EXPECT_EQ(p.robust.QNl, p.lqr.QN);
+  EXPECT_EQ(p.robust.Ql.size(), 0);  // default lqr's, left for FillDefaults to copy
+  EXPECT_EQ(p.robust.Rl.size(), 0);
+  EXPECT_EQ(p.robust.QNl.size(), 0);
   EXPECT_EQ(p.robust.rule, RobustRule::kPaper);
   EXPECT_EQ(p.robust.weight, 1.0);
   EXPECT_EQ(p.initial_guess.duration, 2.5);
@@ -172,7 +172,7 @@ TEST(ProblemFileTest, CartpoleHasTheValuesOfThePaperCode) {
   EXPECT_TRUE(p.running.time_weighted);
   EXPECT_EQ(p.running.Q, Eigen::MatrixXd(0.5 * Eigen::MatrixXd::Identity(4, 4)));
   EXPECT_EQ(p.running.R, Eigen::MatrixXd::Constant(1, 1, 0.05));
-  EXPECT_EQ(p.running.x_ref, p.goal);
+  EXPECT_EQ(p.running.x_ref, p.goal);  // given, equal to the goal
   EXPECT_EQ(p.running.u_ref.size(), 0);  // default zeros, left for the solver to size
   EXPECT_FALSE(p.terminal.enabled);
   EXPECT_EQ(p.lqr.Q, Eigen::Vector4d(10, 10, 1, 1).asDiagonal().toDenseMatrix());
@@ -182,6 +182,48 @@ TEST(ProblemFileTest, CartpoleHasTheValuesOfThePaperCode) {
   EXPECT_EQ(p.robust.Ql, p.lqr.Q);
   EXPECT_EQ(p.robust.Rl, Eigen::MatrixXd::Constant(1, 1, 1.0));  // differs from lqr.R
   EXPECT_EQ(p.robust.QNl, Eigen::MatrixXd(100 * Eigen::MatrixXd::Identity(4, 4)));
+}
+
+// FillDefaults fills what the file left empty from the other fields and the robot, once every
+// override is in: a goal or lqr weight changed after parsing is the one the defaults copy, and
+// what the file gives is kept.
+TEST(ProblemFileTest, FillDefaultsCopiesTheGoalAndTheLqrWeightsAfterOverrides) {
+  ProblemFile file = LoadProblemFile(ShippedProblem("pendulum.yaml"));  // no Ql, Rl, QNl, E1
+  Problem& p = file.problem;
+  std::shared_ptr<RobotModel> robot = LoadPlugin("pendulum");
+  ApplyRobotParameters(p, robot.get(), &file.lines);
+  p.goal[0] = 3.0;  // overrides after parsing
+  p.lqr.Q(0, 0) = 7.0;
+  p.terminal.enabled = true;
+  p.terminal.Q = Eigen::MatrixXd::Identity(2, 2);
+  FillDefaults(*robot, &p);
+  EXPECT_EQ(p.terminal.x_ref, Eigen::Vector2d(3.0, 0.0));
+  EXPECT_EQ(p.robust.Ql, p.lqr.Q);
+  EXPECT_EQ(p.robust.Ql(0, 0), 7.0);
+  EXPECT_EQ(p.robust.Rl, p.lqr.R);
+  EXPECT_EQ(p.robust.QNl, p.lqr.QN);
+  EXPECT_EQ(p.robust.E1, Eigen::MatrixXd::Zero(2, 2));
+  EXPECT_EQ(p.state_bounds.lower, Eigen::VectorXd::Constant(2, -kInfinity));
+  EXPECT_EQ(p.state_bounds.upper, Eigen::VectorXd::Constant(2, kInfinity));
+  EXPECT_NO_THROW(ValidateProblem(p, *robot, &file.lines));
+
+  ProblemFile cartpole = LoadProblemFile(ShippedProblem("cartpole.yaml"));  // x_ref, Rl given
+  std::shared_ptr<RobotModel> cart = LoadPlugin("cartpole");
+  ApplyRobotParameters(cartpole.problem, cart.get(), &cartpole.lines);
+  cartpole.problem.goal[0] = 0.25;
+  FillDefaults(*cart, &cartpole.problem);
+  EXPECT_EQ(cartpole.problem.running.x_ref, Eigen::Vector4d(0, M_PI, 0, 0));
+  EXPECT_EQ(cartpole.problem.running.u_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(cartpole.problem.robust.Rl, Eigen::MatrixXd::Constant(1, 1, 1.0));
+
+  // Without a robust section nothing robust is filled.
+  ProblemFile dirtran = LoadProblemFile(ShippedProblem("double_integrator.yaml"));
+  std::shared_ptr<RobotModel> linear = LoadPlugin("linear");
+  ApplyRobotParameters(dirtran.problem, linear.get(), &dirtran.lines);
+  ASSERT_FALSE(dirtran.problem.robust.defined);
+  FillDefaults(*linear, &dirtran.problem);
+  EXPECT_EQ(dirtran.problem.robust.Ql.size(), 0);
+  EXPECT_EQ(dirtran.problem.robust.E1.size(), 0);
 }
 
 TEST(ProblemFileTest, ObstacleExpandsMatrixParametersInRowMajorOrder) {
@@ -224,8 +266,8 @@ TEST(ProblemFileTest, ShippedProblemsValidateAgainstTheirRobots) {
       ApplyRobotParameters(file.problem, robot.get(), &file.lines);
       ValidateProblem(file.problem, *robot, &file.lines);
     });
-    // The solver fills the robot-sized defaults first (problem_defaults.h), then validates.
-    FillRobotDefaults(*robot, &file.problem);
+    // The solver fills the defaults first (problem_defaults.h), then validates.
+    FillDefaults(*robot, &file.problem);
     EXPECT_NO_THROW(ValidateProblem(file.problem, *robot, &file.lines));
   }
 }

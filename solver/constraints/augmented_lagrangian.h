@@ -38,31 +38,20 @@
 
 namespace dirtrel {
 
-struct AugmentedLagrangianOptions {
-  double tolerance = 1e-6;
-  int max_outer_iterations = 40;
-  int max_inner_iterations = 500;
+// The problem file's settings (OuterLoopSettings, problem.h: tolerance, iteration limits,
+// threads, rho, inequality method, barrier mu) and the outer loop's own.
+struct AugmentedLagrangianOptions : OuterLoopSettings {
   // Inexact inner solves: while the violation is above 10 x tolerance, an inner solve stops
   // after this many LM iterations (the multiplier and penalty updates make the progress then;
   // minimising each subproblem to 1e-12 spent hundreds of slow Gauss-Newton steps per outer
   // iteration on the cart-pole's DIRTREL). The last solves run to max_inner_iterations.
   int inexact_inner_iterations = 150;
-  int threads = 2;
-  double initial_rho = 10.0;
-  double rho_growth = 10.0;
-  double max_rho = 1e9;
-  // Grow rho only on the blocks whose violation is above the threshold (else on all). Measured
-  // on the pendulum DIRTREL: converged for N = 51, 101, 201 (global: 51, 101); on the
-  // cart-pole it crawled without converging at N = 101 (global: converged). docs/benchmarks.md.
-  bool per_block_penalty = false;
   bool feasibility_phase = true;
   // Estimate the equality multipliers (PenalizedProblem::EstimateEqualityMultipliers) when
   // the optimality phase starts from a (nearly) feasible point.
   bool estimate_multipliers = true;
   double feasibility_tolerance = 1e-3;
   int max_feasibility_iterations = 10;
-  InequalityMethod inequality_method = InequalityMethod::kPenalty;
-  double barrier_mu = 1e-2;
   double barrier_mu_factor = 0.1;
   double barrier_mu_min = 1e-7;
   // > 0: stop with status "stalled" (above) after this many stalled outer iterations in a row,

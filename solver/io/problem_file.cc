@@ -24,6 +24,7 @@
 #include "solver/input_limits.h"
 #include "solver/io/bounded_file.h"
 #include "solver/io/parse_number.h"
+#include "solver/problem_names.h"
 
 namespace dirtrel {
 namespace {
@@ -408,7 +409,7 @@ void ParseObstacles(Reader* reader, const YAML::Node& node, Problem* problem) {
                                     "the circle's two coordinates)"),
                     section.Field("states"), "[0, 1]");
     if (section.Has("knots")) {
-      // As written: N may still change (--knots), so FillRobotDefaults resolves the range and
+      // As written: N may still change (--knots), so FillDefaults resolves the range and
       // ValidateProblem checks it.
       std::tie(obstacle.first_knot, obstacle.last_knot) =
           IntegerPair(reader, section.Get("knots"), section.Field("knots"), "[1, -2]");
@@ -459,8 +460,9 @@ void ParseCosts(Reader* reader, const YAML::Node& node, Problem* problem) {
                             running.Field("Q"));
     cost.R = reader->Matrix(running.Require("R", "R: [[0.1]] (zeros for no input cost)"),
                             running.Field("R"));
-    cost.x_ref = running.Has("x_ref") ? reader->Vector(running.Get("x_ref"), running.Field("x_ref"))
-                                      : problem->goal;
+    if (running.Has("x_ref")) {
+      cost.x_ref = reader->Vector(running.Get("x_ref"), running.Field("x_ref"));
+    }
     if (running.Has("u_ref")) {
       cost.u_ref = reader->Vector(running.Get("u_ref"), running.Field("u_ref"));
     }
@@ -475,9 +477,9 @@ void ParseCosts(Reader* reader, const YAML::Node& node, Problem* problem) {
     TerminalCost& cost = problem->terminal;
     cost.enabled = true;
     cost.Q = reader->Matrix(terminal.Require("Q", "Q: {diag: [...]}"), terminal.Field("Q"));
-    cost.x_ref = terminal.Has("x_ref")
-                     ? reader->Vector(terminal.Get("x_ref"), terminal.Field("x_ref"))
-                     : problem->goal;
+    if (terminal.Has("x_ref")) {
+      cost.x_ref = reader->Vector(terminal.Get("x_ref"), terminal.Field("x_ref"));
+    }
   }
 }
 
@@ -498,13 +500,11 @@ void ParseRobust(Reader* reader, const YAML::Node& node, Problem* problem) {
                                             "D: [[0.04]] (the disturbance set "
                                             "w' D^-1 w <= 1)"),
                             section.Field("D"));
+  // Absent ones stay empty: FillDefaults sizes E1 and copies lqr's weights.
   if (section.Has("E1")) robust.E1 = reader->Matrix(section.Get("E1"), section.Field("E1"));
-  robust.Ql =
-      section.Has("Ql") ? reader->Matrix(section.Get("Ql"), section.Field("Ql")) : problem->lqr.Q;
-  robust.Rl =
-      section.Has("Rl") ? reader->Matrix(section.Get("Rl"), section.Field("Rl")) : problem->lqr.R;
-  robust.QNl = section.Has("QNl") ? reader->Matrix(section.Get("QNl"), section.Field("QNl"))
-                                  : problem->lqr.QN;
+  if (section.Has("Ql")) robust.Ql = reader->Matrix(section.Get("Ql"), section.Field("Ql"));
+  if (section.Has("Rl")) robust.Rl = reader->Matrix(section.Get("Rl"), section.Field("Rl"));
+  if (section.Has("QNl")) robust.QNl = reader->Matrix(section.Get("QNl"), section.Field("QNl"));
   if (section.Has("rule")) {
     robust.rule = ParseName<RobustRule>(reader, section.Get("rule"), section.Field("rule"),
                                         &ParseRobustRule, {"paper", "support"});

@@ -33,12 +33,12 @@
 //   parameters: a matrix-valued parameter M expands to the entries "M[i,j]" (0-based), row by
 //            row, in document order with the other parameters (the `linear` robot's A, B, G).
 //
-// Defaults filled here (the file alone determines them): running/terminal x_ref = goal;
-// robust Ql, Rl, QNl = lqr Q, R, QN (copies). An obstacle's knots [first, last] stay as written
-// (negative indices count from the end, -1 = N - 1; absent: [0, -1], every knot), since `knots`
-// may still be overridden; FillRobotDefaults (solver/problem_defaults.h) resolves them.
-// Defaults that need the robot's dimensions are left empty (running.u_ref -> zeros, robust.E1
-// -> zeros, absent bounds -> unbounded; see solver/problem_validation.h).
+// Defaults: a key that is absent keeps the Problem's member default (problem.h). Defaults that
+// depend on other fields (x_ref = goal, robust Ql, Rl, QNl = lqr Q, R, QN), on the robot's
+// dimensions (u_ref, E1 zeros, absent bounds unbounded) or on the final `knots` (obstacle knot
+// ranges, kept as written: negative indices count from the end, -1 = N - 1; absent: every
+// knot) are left empty here, since flags may still override what they depend on;
+// FillDefaults (solver/problem_defaults.h) fills them all.
 //
 // What this layer checks: YAML syntax, unknown or duplicate keys at every level (typos in a
 // weight name must not silently fall back to a default), types, required fields, ragged

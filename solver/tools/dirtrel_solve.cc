@@ -29,6 +29,7 @@
 #include "solver/io/solution_json.h"
 #include "solver/io/trajectory_csv.h"
 #include "solver/prepare_problem.h"
+#include "solver/problem_names.h"
 #include "solver/solve.h"
 #include "solver/transcription/initial_guess.h"
 #include "solver/tools/tool_main.h"

@@ -1,6 +1,4 @@
-// Names of the Problem enums (problem.h), and the checks of a Problem against its robot
-// (problem_validation.h).
-#include "solver/problem.h"
+#include "solver/problem_validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,129 +13,9 @@
 #include "solver/error.h"
 #include "solver/input_limits.h"
 #include "solver/io/format_number.h"
-#include "solver/problem_validation.h"
+#include "solver/problem_names.h"
 
 namespace dirtrel {
-
-// ---------------------------------------------------------------------------------------------
-// Enum names. The strings are the ones problem files use.
-
-const char* ToString(Integrator integrator) {
-  switch (integrator) {
-    case Integrator::kEuler:
-      return "euler";
-    case Integrator::kMidpoint:
-      return "midpoint";
-    case Integrator::kRk4:
-      return "rk4";
-  }
-  return "unknown";
-}
-
-const char* ToString(Method method) {
-  switch (method) {
-    case Method::kDirtran:
-      return "dirtran";
-    case Method::kDirtrel:
-      return "dirtrel";
-  }
-  return "unknown";
-}
-
-const char* ToString(RobustRule rule) {
-  switch (rule) {
-    case RobustRule::kPaper:
-      return "paper";
-    case RobustRule::kSupport:
-      return "support";
-  }
-  return "unknown";
-}
-
-const char* ToString(InequalityMethod method) {
-  switch (method) {
-    case InequalityMethod::kPenalty:
-      return "penalty";
-    case InequalityMethod::kBarrier:
-      return "barrier";
-  }
-  return "unknown";
-}
-
-const char* ToString(InnerSolver solver) {
-  switch (solver) {
-    case InnerSolver::kProjected:
-      return "projected";
-    case InnerSolver::kCeres:
-      return "ceres";
-    case InnerSolver::kAuto:
-      return "auto";
-  }
-  return "unknown";
-}
-
-const char* ToString(Formulation formulation) {
-  switch (formulation) {
-    case Formulation::kAuto:
-      return "auto";
-    case Formulation::kReduced:
-      return "reduced";
-    case Formulation::kLifted:
-      return "lifted";
-  }
-  return "unknown";
-}
-
-namespace {
-
-// Finds `name` among the ToString names of `values`.
-template <typename Enum, size_t kCount>
-bool ParseEnum(const std::string& name, const Enum (&values)[kCount], Enum* out) {
-  for (Enum value : values) {
-    if (name == ToString(value)) {
-      *out = value;
-      return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
-bool ParseIntegrator(const std::string& name, Integrator* out) {
-  const Integrator values[] = {Integrator::kEuler, Integrator::kMidpoint, Integrator::kRk4};
-  return ParseEnum(name, values, out);
-}
-
-bool ParseMethod(const std::string& name, Method* out) {
-  const Method values[] = {Method::kDirtran, Method::kDirtrel};
-  return ParseEnum(name, values, out);
-}
-
-bool ParseRobustRule(const std::string& name, RobustRule* out) {
-  const RobustRule values[] = {RobustRule::kPaper, RobustRule::kSupport};
-  return ParseEnum(name, values, out);
-}
-
-bool ParseInequalityMethod(const std::string& name, InequalityMethod* out) {
-  const InequalityMethod values[] = {InequalityMethod::kPenalty, InequalityMethod::kBarrier};
-  return ParseEnum(name, values, out);
-}
-
-bool ParseInnerSolver(const std::string& name, InnerSolver* out) {
-  const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres,
-                               InnerSolver::kAuto};
-  return ParseEnum(name, values, out);
-}
-
-bool ParseFormulation(const std::string& name, Formulation* out) {
-  const Formulation values[] = {Formulation::kAuto, Formulation::kReduced, Formulation::kLifted};
-  return ParseEnum(name, values, out);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Validation.
-
 namespace {
 
 std::string Num(double value) { return FormatNumber(value); }
@@ -407,7 +285,7 @@ class ProblemChecker {
       if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
         Fail(field + ".radius", "is " + Num(o.radius) + "; give a positive radius");
       }
-      // As written (before FillRobotDefaults) or resolved: the same check.
+      // As written (before FillDefaults) or resolved: the same check.
       const int first = ResolveKnotIndex(o.first_knot, n), last = ResolveKnotIndex(o.last_knot, n);
       for (const auto& [written, resolved] : {std::make_pair(o.first_knot, first),
                                               std::make_pair(o.last_knot, last)}) {
@@ -437,7 +315,9 @@ class ProblemChecker {
     if (running.enabled) {
       CheckPsd(running.Q, StateSpace(), "costs.running.Q", "it weighs the state error");
       CheckPsd(running.R, InputSpace(), "costs.running.R", "it weighs the inputs");
-      CheckVector(running.x_ref, StateSpace(), "costs.running.x_ref");
+      if (running.x_ref.size() != 0) {
+        CheckVector(running.x_ref, StateSpace(), "costs.running.x_ref");
+      }
       if (running.u_ref.size() != 0) {
         CheckVector(running.u_ref, InputSpace(), "costs.running.u_ref");
       }
@@ -445,7 +325,9 @@ class ProblemChecker {
     const TerminalCost& terminal = problem_.terminal;
     if (terminal.enabled) {
       CheckPsd(terminal.Q, StateSpace(), "costs.terminal.Q", "it weighs the final state error");
-      CheckVector(terminal.x_ref, StateSpace(), "costs.terminal.x_ref");
+      if (terminal.x_ref.size() != 0) {
+        CheckVector(terminal.x_ref, StateSpace(), "costs.terminal.x_ref");
+      }
     }
   }
 
@@ -475,9 +357,16 @@ class ProblemChecker {
     if (robust.E1.size() != 0) {
       CheckPsd(robust.E1, StateSpace(), "robust.E1", "the initial deviation ellipsoid");
     }
-    CheckPsd(robust.Ql, StateSpace(), "robust.Ql", "the robust cost's state weight");
-    CheckPsd(robust.Rl, InputSpace(), "robust.Rl", "the robust cost's input weight");
-    CheckPsd(robust.QNl, StateSpace(), "robust.QNl", "the robust cost's terminal weight");
+    // Empty: lqr's weights, checked above.
+    if (robust.Ql.size() != 0) {
+      CheckPsd(robust.Ql, StateSpace(), "robust.Ql", "the robust cost's state weight");
+    }
+    if (robust.Rl.size() != 0) {
+      CheckPsd(robust.Rl, InputSpace(), "robust.Rl", "the robust cost's input weight");
+    }
+    if (robust.QNl.size() != 0) {
+      CheckPsd(robust.QNl, StateSpace(), "robust.QNl", "the robust cost's terminal weight");
+    }
     if (!std::isfinite(robust.weight) || robust.weight < 0.0) {
       Fail("robust.weight",
            "is " + Num(robust.weight) + "; the weight of the robust cost must be >= 0");
@@ -542,39 +431,45 @@ class ProblemChecker {
 
   void CheckSolverSettings() const {
     const SolverSettings& s = problem_.solver;
+    const SolverSettings defaults;  // the member defaults (problem.h), quoted in the messages
+    const auto is_default = [](double value) { return " (" + Num(value) + " is the default)"; };
     const auto positive = [this](double value, const std::string& field, const std::string& what) {
       if (!std::isfinite(value) || !(value > 0.0)) {
         Fail("solver." + field, "is " + Num(value) + "; " + what);
       }
     };
     positive(s.tolerance, "tolerance",
-             "the constraint tolerance must be > 0 (1.0e-6 is the default)");
+             "the constraint tolerance must be > 0" + is_default(defaults.tolerance));
     if (s.max_outer_iterations < 1) {
       Fail("solver.max_outer_iterations", "is " + std::to_string(s.max_outer_iterations) +
-                                              "; give at least 1 (40 is the default)");
+                                              "; give at least 1" +
+                                              is_default(defaults.max_outer_iterations));
     }
     if (s.max_inner_iterations < 1) {
       Fail("solver.max_inner_iterations", "is " + std::to_string(s.max_inner_iterations) +
-                                              "; give at least 1 (500 is the default)");
+                                              "; give at least 1" +
+                                              is_default(defaults.max_inner_iterations));
     }
     if (s.threads < 1) {
       Fail("solver.threads", "is " + std::to_string(s.threads) + "; give at least 1");
     }
-    positive(s.initial_rho, "initial_rho", "the initial penalty must be > 0 (10 is the default)");
+    positive(s.initial_rho, "initial_rho",
+             "the initial penalty must be > 0" + is_default(defaults.initial_rho));
     if (!std::isfinite(s.rho_growth) || !(s.rho_growth > 1.0)) {
       Fail("solver.rho_growth", "is " + Num(s.rho_growth) +
-                                    "; the penalty growth factor must be > 1 (10 is the default)");
+                                    "; the penalty growth factor must be > 1" +
+                                    is_default(defaults.rho_growth));
     }
     if (!(s.max_rho >= s.initial_rho) || std::isnan(s.max_rho)) {
       Fail("solver.max_rho", "is " + Num(s.max_rho) + ", below initial_rho " + Num(s.initial_rho) +
                                  "; give max_rho >= initial_rho");
     }
     positive(s.barrier_mu, "barrier_mu",
-             "the initial barrier weight must be > 0 (1.0e-2 is the default)");
+             "the initial barrier weight must be > 0" + is_default(defaults.barrier_mu));
     positive(s.barrier_delta, "barrier_delta",
-             "the barrier activation distance must be > 0 (1.0 is the default)");
+             "the barrier activation distance must be > 0" + is_default(defaults.barrier_delta));
     positive(s.dirtrel_initial_rho, "dirtrel_initial_rho",
-             "DIRTREL's initial penalty must be > 0 (100 is the default)");
+             "DIRTREL's initial penalty must be > 0" + is_default(defaults.dirtrel_initial_rho));
   }
 
   const Problem& problem_;

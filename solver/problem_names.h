@@ -1,0 +1,33 @@
+// The names of the Problem enums (solver/problem.h), as problem files and command-line flags
+// write them: "midpoint", "dirtrel", "support", "barrier", "auto", "reduced", ...
+//
+//   Method method;
+//   if (!ParseMethod("dirtrel", &method)) ...;   // false for an unknown name
+//   std::printf("%s\n", ToString(method));       // "dirtrel"
+#ifndef DIRTREL_SOLVER_PROBLEM_NAMES_H_
+#define DIRTREL_SOLVER_PROBLEM_NAMES_H_
+
+#include <string>
+
+#include "solver/problem.h"
+
+namespace dirtrel {
+
+const char* ToString(Integrator integrator);
+const char* ToString(Method method);
+const char* ToString(RobustRule rule);
+const char* ToString(InequalityMethod method);
+const char* ToString(InnerSolver solver);
+const char* ToString(Formulation formulation);
+
+// Parse a name; return false, leaving *out alone, if it is unknown.
+bool ParseIntegrator(const std::string& name, Integrator* out);
+bool ParseMethod(const std::string& name, Method* out);
+bool ParseRobustRule(const std::string& name, RobustRule* out);
+bool ParseInequalityMethod(const std::string& name, InequalityMethod* out);
+bool ParseInnerSolver(const std::string& name, InnerSolver* out);
+bool ParseFormulation(const std::string& name, Formulation* out);
+
+}  // namespace dirtrel
+
+#endif  // DIRTREL_SOLVER_PROBLEM_NAMES_H_

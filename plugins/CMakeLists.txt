@@ -16,13 +16,21 @@ target_include_directories(dirtrel_plugins PUBLIC
 target_link_libraries(dirtrel_plugins PUBLIC Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
 dirtrel_set_warnings(dirtrel_plugins)
 
+# The derivative check of a robot plugin (include/dirtrel/plugin_check.h): the test suite,
+# dirtrel_check_plugin and a plugin author's own tests run it. Needs the ABI header only.
+add_library(dirtrel_plugin_check STATIC plugin_check.cc)
+target_link_libraries(dirtrel_plugin_check PUBLIC dirtrel_plugin_sdk)
+dirtrel_set_warnings(dirtrel_plugin_check)
+
 # Installed: the SDK target (as dirtrel::plugin_sdk, with the headers in <prefix>/include; the
-# package config adds the directory of ceres/jet.h) and the public headers, including the
-# derivative check that dirtrel_check_plugin runs, for a plugin author's own tests. The loader
-# stays inside the solver.
+# package config adds the directory of ceres/jet.h), the derivative check (as
+# dirtrel::plugin_check, a static library) and the public headers. The loader stays inside the
+# solver.
 set_target_properties(dirtrel_plugin_sdk PROPERTIES EXPORT_NAME plugin_sdk)
-install(TARGETS dirtrel_plugin_sdk EXPORT dirtrelTargets
+set_target_properties(dirtrel_plugin_check PROPERTIES EXPORT_NAME plugin_check)
+install(TARGETS dirtrel_plugin_sdk dirtrel_plugin_check EXPORT dirtrelTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/dirtrel/robot_model.h include/dirtrel/plugin_exports.h
-              include/dirtrel/sdk.h include/dirtrel/constant.h plugin_check.h
+              include/dirtrel/sdk.h include/dirtrel/constant.h include/dirtrel/plugin_check.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dirtrel)

@@ -42,6 +42,7 @@ endforeach()
 # test; the install test installs this build into a temporary prefix, builds robots/acrobot out
 # of tree against it, checks the plugin and solves its swing-up.
 add_dependencies(check_plugin_test dirtrel_check_plugin)
+target_link_libraries(plugin_derivatives_test PRIVATE dirtrel_plugin_check)
 target_link_libraries(factorisation_cost_test PRIVATE dirtrel_factorisation_cost)
 add_test(NAME install_out_of_tree_acrobot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}

@@ -6,7 +6,8 @@
 #   2. configure and build robots/acrobot (copied out of the repository) with
 #      -DCMAKE_PREFIX_PATH=P: find_package(dirtrel) + dirtrel_add_robot_plugin()
 #   3. the plugin links no Ceres and exports the two entry points
-#   4. P/bin/dirtrel_check_plugin on it passes, also as the acrobot project's own ctest
+#   4. P/bin/dirtrel_check_plugin on it passes, also as the acrobot project's own ctest; a
+#      small project links dirtrel::plugin_check and runs the check on a robot of its own
 #   5. P/bin/dirtrel_solve solves robots/acrobot/acrobot.yaml (DIRTRAN swing-up) with
 #      --robot_path, then by name through $DIRTREL_ROBOT_PATH, and --list_robots shows it
 #   6. cmake --install of the acrobot into P: the installed solver finds it by name, no flags
@@ -49,6 +50,8 @@ for f in bin/dirtrel_solve bin/dirtrel_check_plugin include/dirtrel/robot_model.
          include/dirtrel/plugin_check.h share/dirtrel/problems/pendulum.yaml; do
   expect_file "$prefix/$f"
 done
+[[ -n $(find "$prefix" -name libdirtrel_plugin_check.a) ]] ||
+  fail "the derivative check's library libdirtrel_plugin_check.a was not installed"
 for robot in pendulum cartpole linear; do
   expect_file "$prefix/lib/dirtrel/robots/dirtrel_robot_$robot.so"
 done
@@ -93,6 +96,54 @@ expect_in_log "PASS: acrobot"
 step "the acrobot project's own test (dirtrel::dirtrel_check_plugin)"
 (cd "$work/build-acrobot" && run "$ctest_bin" --output-on-failure)
 expect_in_log "100% tests passed"
+
+step "a robot author's own test linking dirtrel::plugin_check (dirtrel/plugin_check.h)"
+mkdir -p "$work/own-test"
+cat >"$work/own-test/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(own_check LANGUAGES CXX)
+find_package(dirtrel 0.1 REQUIRED)
+add_executable(own_check own_check.cc)
+target_compile_features(own_check PRIVATE cxx_std_17)
+target_link_libraries(own_check PRIVATE dirtrel::plugin_check)
+CMAKE
+cat >"$work/own-test/own_check.cc" <<'CC'
+// A damped point mass, x = [p, v], through the SDK and the installed derivative check.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dirtrel/plugin_check.h"
+#include "dirtrel/sdk.h"
+
+struct Mass {
+  static constexpr const char* kName = "mass";
+  static constexpr int kNx = 2, kNu = 1, kNw = 1, kNq = 1;
+  static std::vector<std::string> StateNames() { return {"p", "v"}; }
+  static std::vector<std::string> InputNames() { return {"force"}; }
+  static std::vector<std::string> DisturbanceNames() { return {"push"}; }
+  static std::vector<dirtrel::sdk::Parameter<Mass>> ParameterList() { return {}; }
+  template <typename T>
+  bool Dynamics(const T* x, const T* u, const T* w, T* xdot) const {
+    xdot[0] = x[1];
+    xdot[1] = u[0] + w[0] - dirtrel::sdk::Constant<T>(0.1) * x[1] * x[1];
+    return true;
+  }
+};
+
+int main() {
+  dirtrel::sdk::JetRobot<Mass> robot;
+  const dirtrel::PluginCheckReport report = dirtrel::CheckPluginDerivatives(robot, 5, 1);
+  std::printf("%s\n", report.Summary().c_str());
+  return report.ok() ? 0 : 1;
+}
+CC
+run "$cmake_bin" -S "$work/own-test" -B "$work/build-own-test" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
+run "$cmake_bin" --build "$work/build-own-test" -j2
+run "$work/build-own-test/own_check"
+expect_in_log "robot 'mass': OK at 10 points"
 
 step "solve the acrobot swing-up with --robot_path"
 run "$prefix/bin/dirtrel_solve" --problem="$work/acrobot.yaml" --robot_path="$plugin" \

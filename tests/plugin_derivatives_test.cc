@@ -1,5 +1,5 @@
 // Every robot plugin, present and future, through the same derivative check
-// (plugins/plugin_check.h): the plugins are found in DIRTREL_PLUGIN_DIR when the test
+// (dirtrel/plugin_check.h): the plugins are found in DIRTREL_PLUGIN_DIR when the test
 // runs, so a robot added to robots/ is checked without new test code. Also: the check catches
 // the deliberately wrong test plugin and corrupted derivatives of each kind, and the linear
 // plugin at quadrotor size (nx = 12, nu = 4, nw = 3) reports the matrices it was given.
@@ -12,14 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "dirtrel/plugin_check.h"
 #include "plugins/loader.h"
-#include "plugins/plugin_check.h"
 
 namespace dirtrel {
 namespace {
-
-using testing::CheckPluginDerivatives;
-using testing::PluginCheckReport;
 
 constexpr int kSamples = 25;
 constexpr unsigned kSeed = 20240611;

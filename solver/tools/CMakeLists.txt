@@ -20,9 +20,9 @@ target_link_libraries(dirtrel_simulate PRIVATE dirtrel_solver gflags)
 dirtrel_set_warnings(dirtrel_simulate)
 
 # Checks a robot plugin's derivatives before the solver uses it (the test suite's check,
-# plugins/plugin_check.h). Needs the loader only, not Ceres.
+# dirtrel/plugin_check.h). Needs the loader and the check only, not Ceres.
 add_executable(dirtrel_check_plugin dirtrel_check_plugin.cc)
-target_link_libraries(dirtrel_check_plugin PRIVATE dirtrel_plugins gflags)
+target_link_libraries(dirtrel_check_plugin PRIVATE dirtrel_plugins dirtrel_plugin_check gflags)
 dirtrel_set_warnings(dirtrel_check_plugin)
 
 # The installed programs (dirtrel_benchmark is a development tool and stays in the build tree).

@@ -3,7 +3,7 @@
 //   dirtrel_check_plugin lib/dirtrel/robots/dirtrel_robot_acrobot.so [--samples=25] [--seed=S]
 //
 // Loads each plugin file given (the loader's own checks: a shared library, the two symbols,
-// the ABI version), then runs the derivative check of the test suite (plugins/plugin_check.h):
+// the ABI version), then runs the derivative check of the test suite (dirtrel/plugin_check.h):
 // dimensions and names consistent, finite values, the first and second derivatives against
 // central differences of the plugin's own dynamics, and prints a report with the worst error of
 // each check, its tolerance and PASS or FAIL. A failed check names the output and the input,
@@ -19,18 +19,18 @@
 #include <gflags/gflags.h>
 
 #include "common/join.h"
+#include "dirtrel/plugin_check.h"
 #include "dirtrel/robot_model.h"
 #include "plugins/loader.h"
-#include "plugins/plugin_check.h"
 
 // The test suite's sample count and seed (tests/plugin_derivatives_test.cc), so that by default
 // this tool checks the very points the tests check.
 DEFINE_int32(samples, 25,
              "Random sample points (x, u, w); each is also checked at w = 0. Must be positive.");
 DEFINE_uint32(seed, 20240611, "Seed of the sample points: the same seed, the same points.");
-DEFINE_double(range, dirtrel::testing::kPluginSampleRange,
+DEFINE_double(range, dirtrel::kPluginSampleRange,
               "Sample box: x and u entries uniform in [-range, range]. Must be finite, > 0.");
-DEFINE_double(disturbance_range, dirtrel::testing::kPluginDisturbanceRange,
+DEFINE_double(disturbance_range, dirtrel::kPluginDisturbanceRange,
               "Sample box: w entries uniform in [-range, range]. Must be finite, >= 0.");
 
 namespace {
@@ -73,8 +73,8 @@ int CheckOne(const std::string& path) {
                 p.description.c_str());
   }
 
-  const dirtrel::testing::PluginCheckReport report =
-      dirtrel::testing::CheckPluginDerivatives(r, FLAGS_samples, FLAGS_seed, FLAGS_range,
+  const dirtrel::PluginCheckReport report =
+      dirtrel::CheckPluginDerivatives(r, FLAGS_samples, FLAGS_seed, FLAGS_range,
                                                FLAGS_disturbance_range);
   std::printf(
       "  sample points  %d: %d random (x, u, w) with seed %u, each also at w = 0;\n"
@@ -86,9 +86,9 @@ int CheckOne(const std::string& path) {
   const int evaluation = static_cast<int>(report.problems.size()) - structure;
   Row("structure (dimensions, names)", structure == 0, 0, 0);
   Row("evaluation (returns true, finite)", evaluation == 0, 0, 0);
-  using dirtrel::testing::kPluginConsistencyTolerance;
-  using dirtrel::testing::kPluginHessianTolerance;
-  using dirtrel::testing::kPluginJacobianTolerance;
+  using dirtrel::kPluginConsistencyTolerance;
+  using dirtrel::kPluginHessianTolerance;
+  using dirtrel::kPluginJacobianTolerance;
   Row("xdot of Jacobian(), Hessian() = f", report.consistency_ok(), report.max_consistency_error,
       kPluginConsistencyTolerance);
   Row("Jacobian vs central differences", report.jacobian_ok(), report.max_jacobian_error,
@@ -182,8 +182,8 @@ int main(int argc, char** argv) {
     std::printf("%s\n  --samples=N  %s (default 25)\n  --seed=S     %s (default 20240611)\n"
                 "  --range=R    %s (default %g)\n  --disturbance_range=R  %s (default %g)\n",
                 kUsage, "random sample points, each also at w = 0", "seed of the sample points",
-                "x, u entries in [-R, R]", dirtrel::testing::kPluginSampleRange,
-                "w entries in [-R, R]", dirtrel::testing::kPluginDisturbanceRange);
+                "x, u entries in [-R, R]", dirtrel::kPluginSampleRange,
+                "w entries in [-R, R]", dirtrel::kPluginDisturbanceRange);
     return kExitPass;
   }
   if (paths.empty()) {

@@ -1,45 +1,4 @@
-// Checks a robot plugin against itself, for any robot: dimensions and names, finite values, and
-// first and second derivatives against central differences of its own dynamics. The test suite
-// (tests/plugin_derivatives_test.cc) and the command-line tool dirtrel_check_plugin
-// (solver/tools/) run exactly this check; it is installed as <dirtrel/plugin_check.h> so that a
-// plugin author can call it from their own tests too.
-//
-//   PluginCheckReport report = CheckPluginDerivatives(robot, /*samples=*/25, /*seed=*/1);
-//   if (!report.ok()) std::cerr << report.Summary();
-//
-// At `samples` seeded random points z = (x, u, w), x and u entries uniform in [-1.5, 1.5] and
-// w entries in [-0.5, 0.5], and at the same (x, u) with w = 0 (where the solver linearises),
-// it checks:
-//
-//   structure     Name() is not empty; StateNames/InputNames/DisturbanceNames have nx/nu/nw
-//                 entries, none empty, no name twice in one list; NumConfigurations() is 0 or
-//                 nx/2; nx > 0, nu >= 0, nw >= 0; parameter names non-empty and unique, their
-//                 values finite
-//   evaluation    Dynamics, Jacobian and Hessian return true and only finite numbers
-//   values        the xdot of Jacobian() and of Hessian() equal that of Dynamics()
-//   Jacobian      d f_i / d z_j  against central differences of Dynamics(), for the Jacobian
-//                 of Jacobian() and that of Hessian() (the solver uses both)
-//   Hessian       d^2 f_i / d z_j d z_k  against central differences of Jacobian() in z_k
-//   symmetry      H[i][j][k] = H[i][j][k] with j and k swapped
-//
-// Every error is relative, |analytic - reference| / max(1, |reference|), so a check means
-// "absolute near zero, relative for large entries". The worst error over all checks, measured
-// as a multiple of its tolerance, is reported with the output component and the inputs named,
-// e.g. "d f[thetadot] / d u[torque]: analytic 4 vs numeric 2 at x = [...] ...", and so is the
-// worst error of each check.
-//
-// WARNING: the box [-1.5, 1.5] is in the robot's own units. A robot whose dynamics are not
-// defined everywhere there (a pole, a square root of a negative number) fails "evaluation"; make
-// Dynamics return false only where the physics really ends, or smooth it
-// (docs/design.md: versions).
-//
-// What it cannot check: thread safety (a plugin that writes to shared scratch space passes here
-// and fails under Ceres' threads) and physical correctness (a wrong sign in a consistent model
-// has consistent derivatives).
-//
-// Header-only and free of gtest, so that a command-line tool can use it too.
-#ifndef DIRTREL_PLUGINS_PLUGIN_CHECK_H_
-#define DIRTREL_PLUGINS_PLUGIN_CHECK_H_
+#include "dirtrel/plugin_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,74 +6,9 @@
 #include <limits>
 #include <random>
 #include <sstream>
-#include <string>
-#include <vector>
-
-#include "dirtrel/robot_model.h"
 
 namespace dirtrel {
-namespace testing {
-
-// Central differences with step s = 1e-6 max(1, |z_j|) of a smooth f: truncation error
-// s^2 |f'''| / 6 ~ 1e-13 and rounding error eps |f| / s ~ 1e-10 (f, f''' of order 1-100 on the
-// sampled box), so 1e-6 relative to max(1, |J|) leaves three orders of margin and still catches
-// any wrong entry above ~1e-6.
-constexpr double kPluginJacobianTolerance = 1e-6;
-// The Hessian is compared with central differences of an exact (to rounding) Jacobian, with
-// the same step: rounding error eps |J| / s ~ 1e-10 |J|, where |J| can exceed |H| by the
-// inverse of a small mass or length; 1e-5 keeps the same margin for that ratio up to ~100.
-constexpr double kPluginHessianTolerance = 1e-5;
-// Two evaluations of the same quantity (H[j][k] against H[k][j]; xdot from different entry
-// points) are exact to rounding, ~1e-15 relative; 1e-10 allows for a differently ordered
-// analytic formula and still catches every real mistake.
-constexpr double kPluginConsistencyTolerance = 1e-10;
-// Half-width of the box that state and input entries are drawn from.
-constexpr double kPluginSampleRange = 1.5;
-// Half-width for disturbance entries. Disturbances are small perturbations by design (the
-// funnel linearises in w at w = 0), and a wider box can reach poles that are outside every
-// robot's physical domain: the pendulum's f_1 ~ 1 / (m + w) at added mass w = -m = -1, where
-// central differences (not the plugin) lose accuracy within ~0.01 of the pole.
-constexpr double kPluginDisturbanceRange = 0.5;
-
-struct PluginCheckReport {
-  std::string robot;                  // Name() of the checked robot
-  int points = 0;                     // evaluation points checked (2 per sample: w and w = 0)
-  std::vector<std::string> problems;  // structural and evaluation failures, one message each
-  double max_jacobian_error = 0.0;    // worst relative errors of each numeric check
-  double max_hessian_error = 0.0;
-  double max_symmetry_error = 0.0;
-  double max_consistency_error = 0.0;
-  double worst_ratio = 0.0;  // the worst error over all checks / its tolerance
-  std::string worst;         // message of that error, naming the output and the input(s)
-  // The message of the worst error of each numeric check (empty while that error is 0).
-  std::string worst_jacobian, worst_hessian, worst_symmetry, worst_consistency;
-  // The first structure_problems entries of `problems` are structural (dimensions, names,
-  // parameters); the rest are evaluation failures at sample points.
-  int structure_problems = 0;
-
-  bool jacobian_ok() const { return max_jacobian_error <= kPluginJacobianTolerance; }
-  bool hessian_ok() const { return max_hessian_error <= kPluginHessianTolerance; }
-  bool symmetry_ok() const { return max_symmetry_error <= kPluginConsistencyTolerance; }
-  bool consistency_ok() const { return max_consistency_error <= kPluginConsistencyTolerance; }
-  bool ok() const {
-    return problems.empty() && jacobian_ok() && hessian_ok() && symmetry_ok() && consistency_ok();
-  }
-
-  // One human-readable paragraph: verdict, worst errors, problems.
-  std::string Summary() const {
-    std::ostringstream s;
-    s << "robot '" << robot << "': " << (ok() ? "OK" : "FAILED") << " at " << points
-      << " points; max relative errors: Jacobian " << max_jacobian_error << " (tolerance "
-      << kPluginJacobianTolerance << "), Hessian " << max_hessian_error << " (tolerance "
-      << kPluginHessianTolerance << "), symmetry " << max_symmetry_error << ", consistency "
-      << max_consistency_error << " (tolerance " << kPluginConsistencyTolerance << ")";
-    if (!worst.empty()) s << "\n  worst: " << worst;
-    for (const auto& p : problems) s << "\n  problem: " << p;
-    return s.str();
-  }
-};
-
-namespace plugin_check_detail {
+namespace {
 
 // Names of the components, for messages: "f[theta]", "x[theta]", "u[torque]", "w[added_mass]".
 // A names vector of the wrong length (reported as a problem) falls back to indices.
@@ -144,14 +38,14 @@ class Namer {
   std::vector<std::string> states_, inputs_, disturbances_;
 };
 
-inline bool AllFinite(const std::vector<double>& v) {
+bool AllFinite(const std::vector<double>& v) {
   for (double e : v) {
     if (!std::isfinite(e)) return false;
   }
   return true;
 }
 
-inline std::string Vector(const double* v, int n) {
+std::string Vector(const double* v, int n) {
   std::ostringstream s;
   s.precision(17);
   s << "[";
@@ -440,19 +334,25 @@ class Checker {
   const int nx_, nu_, nw_, nz_;
 };
 
-}  // namespace plugin_check_detail
+}  // namespace
 
-// Checks `robot` at `samples` seeded random points, each also with w = 0 (see the top of this
-// file). The same seed gives the same points, so a failure can be reproduced.
-// `range` and `disturbance_range` set the sample box: x, u entries uniform in [-range, range],
-// w entries in [-disturbance_range, disturbance_range] (defaults: the test suite's box).
-inline PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples,
-                                                unsigned seed,
-                                                double range = kPluginSampleRange,
-                                                double disturbance_range = kPluginDisturbanceRange) {
+std::string PluginCheckReport::Summary() const {
+  std::ostringstream s;
+  s << "robot '" << robot << "': " << (ok() ? "OK" : "FAILED") << " at " << points
+    << " points; max relative errors: Jacobian " << max_jacobian_error << " (tolerance "
+    << kPluginJacobianTolerance << "), Hessian " << max_hessian_error << " (tolerance "
+    << kPluginHessianTolerance << "), symmetry " << max_symmetry_error << ", consistency "
+    << max_consistency_error << " (tolerance " << kPluginConsistencyTolerance << ")";
+  if (!worst.empty()) s << "\n  worst: " << worst;
+  for (const auto& p : problems) s << "\n  problem: " << p;
+  return s.str();
+}
+
+PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples, unsigned seed,
+                                         double range, double disturbance_range) {
   PluginCheckReport report;
   report.robot = robot.Name();
-  plugin_check_detail::Checker checker(robot, &report);
+  Checker checker(robot, &report);
   if (!checker.CheckStructure()) return report;
   const int nx = checker.nx(), nu = checker.nu(), nw = checker.nw();
   std::mt19937 rng(seed);
@@ -469,7 +369,4 @@ inline PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int sam
   return report;
 }
 
-}  // namespace testing
 }  // namespace dirtrel
-
-#endif  // DIRTREL_PLUGINS_PLUGIN_CHECK_H_

@@ -2,7 +2,7 @@
 // ordered by component j and, within a component, the lower term before the upper one (the
 // order bound_terms.h documents and transcription.cc's BoundDeltas assumes). Residual
 // count and order with mixed finite/infinite bounds, values (including a violated bound), the
-// exact Jet Jacobian, central differences, and a wrong Jacobian that the same check catches.
+// exact Jet Jacobian and central differences (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/bound_residual.h"
 
 #include <limits>
@@ -78,15 +78,6 @@ TEST(BoundResidual, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST(BoundResidual, WrongJacobianIsCaught) {
-  // d g_2 / d v_1 = -1 (the upper term of component 1), made -1 + 1e-3.
-  testing::WrongJacobian wrong(MakeAutoDiffCostFunction(BoundResidual(Lower(), Upper())), 0, 2, 1,
-                               1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g_2 / d v_1 went unnoticed";
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // BoundaryStateResidual: c = x_i - x_target. The value against the hand-written difference, the
-// Jet Jacobian (the identity) exactly and against central differences, and a wrong Jacobian
-// that the same check catches.
+// Jet Jacobian (the identity) exactly and against central differences
+// (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/boundary_state_residual.h"
 
 #include <vector>
@@ -52,15 +52,6 @@ TEST(BoundaryStateResidual, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST(BoundaryStateResidual, WrongJacobianIsCaught) {
-  // An off-diagonal (structurally zero) entry, d c_3 / d x_0.
-  testing::WrongJacobian wrong(MakeAutoDiffCostFunction(BoundaryStateResidual(Target())), 0, 3, 0,
-                               1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d c_3 / d x_0 went unnoticed";
 }
 
 }  // namespace

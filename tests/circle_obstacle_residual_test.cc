@@ -1,7 +1,7 @@
-// CircleObstacleResidual: g = (x[ix] - cx)^2 + (x[iy] - cy)^2 - r^2. The value against the
-// closed form with non-default coordinate indices (ix = 2, iy = 0, so a swapped index or
-// centre coordinate shows), outside, inside and on the circle; the Jet Jacobian against the
-// hand-written gradient and against central differences; a wrong Jacobian that must be caught.
+// CircleObstacleResidual: g = (x[ix] - cx)^2 + (x[iy] - cy)^2 - r^2. The value against the closed
+// form with non-default coordinate indices (ix = 2, iy = 0, so a swapped index or centre coordinate
+// shows), outside, inside and on the circle; the Jet Jacobian against the hand-written gradient and
+// against central differences (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/circle_obstacle_residual.h"
 
 #include <vector>
@@ -65,15 +65,6 @@ TEST(CircleObstacleResidual, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST(CircleObstacleResidual, WrongJacobianIsCaught) {
-  // d g / d x_2 = 1.4, made 1.401.
-  testing::WrongJacobian wrong(MakeAutoDiffCostFunction(CircleObstacleResidual(Obstacle(), kNx)), 0,
-                               0, 2, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g / d x_2 went unnoticed";
 }
 
 }  // namespace

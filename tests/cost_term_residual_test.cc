@@ -1,8 +1,8 @@
 // CostTermResidual: r = sqrt(cost_scale) r_cost, for cost_scale 1, 0.25 and 0, wrapping the
 // time-weighted RunningCostResidual (h != 1, non-symmetric square roots). 1/2 |r|^2 against
 // cost_scale h [e'Qe + f'Rf] computed from Q and R directly, the components against the hand
-// product, the Jet Jacobian against central differences, a wrong Jacobian that the same check
-// catches, a live change of cost_scale, and a failing wrapped cost that makes the wrapper fail.
+// product, the Jet Jacobian against central differences, a live change of cost_scale, and a failing
+// wrapped cost that makes the wrapper fail (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/constraints/cost_term_residual.h"
 
 #include <cmath>
@@ -92,15 +92,6 @@ TEST_P(CostTermTest, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*w.cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST_P(CostTermTest, WrongJacobianIsCaught) {
-  Wrapped w(GetParam());
-  // d r_0 / d x_1 (an off-diagonal weight; zero when cost_scale = 0), off by 1e-3.
-  testing::WrongJacobian wrong(std::move(w.cost), 0, 0, 1, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r_0 / d x_1 went unnoticed";
 }
 
 INSTANTIATE_TEST_SUITE_P(CostScales, CostTermTest, ::testing::Values(1.0, 0.25, 0.0));

@@ -1,7 +1,7 @@
-// DurationBoundResidual: g = [(N - 1) h - T_min, T_max - (N - 1) h], in seconds. The value
-// against the closed form, the Jacobian against central differences and a wrong one that the
-// check catches; and, end to end, the reason it exists: minimum time with no finite input
-// bound reaches T = T_min (before, written on h, the bound's penalty was (N - 1)^2 times
+// DurationBoundResidual: g = [(N - 1) h - T_min, T_max - (N - 1) h], in seconds. The value against
+// the closed form, the Jacobian against central differences (a wrong one:
+// tests/wrong_jacobian_test.cc); and, end to end, the reason it exists: minimum time with no finite
+// input bound reaches T = T_min (before, written on h, the bound's penalty was (N - 1)^2 times
 // weaker than the cost and the solve "converged" at the middle of the time bounds).
 #include "solver/residuals/duration_bound_residual.h"
 
@@ -46,15 +46,6 @@ TEST(DurationBoundResidual, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: tests/support/jacobian_check.h (g is linear: no truncation error).
   const auto check = testing::CheckJacobians(*g, {{kH}});
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST(DurationBoundResidual, WrongJacobianIsCaught) {
-  // |J| = 50; the check is relative to max(1, |J|), so an error of 1e-3 is 2e-5 > 1e-6.
-  testing::WrongJacobian wrong(
-      MakeAutoDiffCostFunction(DurationBoundResidual(kMin, kMax, kIntervals)), 0, 1, 0, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, {{kH}});
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g / d h went unnoticed";
 }
 
 std::string WithoutInputBounds(const std::string& problem, const std::string& name) {

@@ -1,6 +1,6 @@
 // DynamicsDefectResidual: c = (x_{i+1} - f_h(x_i, u_i, 0)) / h, against a hand-written
-// pendulum step for each integrator, its Jet Jacobian against central differences, and a wrong
-// Jacobian that the same check catches.
+// pendulum step for each integrator, and its Jet Jacobian against central differences
+// (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/dynamics_defect_residual.h"
 
 #include <cmath>
@@ -64,14 +64,6 @@ TEST_P(DynamicsDefectTest, JacobianMatchesCentralDifferences) {
   auto cost = MakeAutoDiffCostFunction(DynamicsDefectResidual(Pendulum(), GetParam()));
   const auto check = testing::CheckJacobians(*cost, {{0.7, -1.3}, {2.1}, {0.04}, {0.66, -1.1}});
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST_P(DynamicsDefectTest, WrongJacobianIsCaught) {
-  testing::WrongJacobian wrong(
-      MakeAutoDiffCostFunction(DynamicsDefectResidual(Pendulum(), GetParam())), 2, 1, 0, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, {{0.7, -1.3}, {2.1}, {0.04}, {0.66, -1.1}});
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d c_1 / d h went unnoticed";
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, DynamicsDefectTest,

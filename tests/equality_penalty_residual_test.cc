@@ -3,8 +3,8 @@
 // (c = x - target) with lambda and rho in its ConstraintBlock: the
 // components against the hand formula, the constant offset from the augmented-Lagrangian term
 // at several points, that later changes of rho and lambda are seen, the Jet Jacobian against
-// sqrt(rho) I and central differences (also around a nonlinear constraint), and a wrong
-// Jacobian that the same check catches.
+// sqrt(rho) I and central differences (also around a nonlinear constraint)
+// (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/constraints/equality_penalty_residual.h"
 
 #include <algorithm>
@@ -131,15 +131,6 @@ TEST(EqualityPenaltyResidual, JacobianMatchesCentralDifferences) {
   EXPECT_NEAR(jac[0][1], std::sqrt(kRho) * 0.9, 1e-14);
   const auto check_circle = testing::CheckJacobians(*circle, x);  // kJacobianTolerance, as above
   EXPECT_TRUE(check_circle.ok()) << check_circle.max_error << " at " << check_circle.worst;
-}
-
-TEST(EqualityPenaltyResidual, WrongJacobianIsCaught) {
-  Fixture f;
-  // d r_1 / d x_1 = sqrt(rho) ~ 2.70, made 2.70 + 1e-3.
-  testing::WrongJacobian wrong(std::move(f.cost), 0, 1, 1, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r_1 / d x_1 went unnoticed";
 }
 
 }  // namespace

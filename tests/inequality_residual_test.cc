@@ -3,8 +3,8 @@
 //   penalty (PHR): r = sqrt(rho) max(0, lambda/rho - g), with active and inactive components;
 //   barrier:       r = sqrt(mu) sqrt(2 phi(g / delta)), phi(t) = t - 1 - ln t (t < 1), 0 (t >= 1),
 //                  and false at g <= 0.
-// Values against closed forms, Jet Jacobians against central differences, and wrong Jacobians
-// that the same check catches.
+// Values against closed forms and Jet Jacobians against central differences
+// (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 //
 // The Jacobian checks sit away from the kinks: the PHR residual has a kink where
 // lambda/rho - g = 0 (we keep |lambda/rho - g| > 1e-4, far beyond the difference step's
@@ -134,21 +134,6 @@ TEST(InequalityResidualPenalty, JacobianMatchesCentralDifferences) {
   for (int j = 0; j < 3; ++j) EXPECT_EQ(jac[0][3 + j], 0.0) << "inactive row, column " << j;
 }
 
-TEST(InequalityResidualPenalty, WrongJacobianIsCaught) {
-  Fixture active(InequalityMode::kPenalty);
-  // Active row 2: d r_2 / d x_1 = -2 exp(x1/2)/2 ~ -1.28, made -1.28 + 1e-3.
-  testing::WrongJacobian wrong_active(std::move(active.cost), 0, 2, 1, 1e-3);
-  const auto check_active = testing::CheckJacobians(wrong_active, kPenaltyPoint);
-  EXPECT_TRUE(check_active.evaluated);
-  EXPECT_FALSE(check_active.ok()) << "a 1e-3 error in an active row went unnoticed";
-  Fixture inactive(InequalityMode::kPenalty);
-  // Inactive row 1 (structurally zero): d r_1 / d x_0 made 1e-3.
-  testing::WrongJacobian wrong_inactive(std::move(inactive.cost), 0, 1, 0, 1e-3);
-  const auto check_inactive = testing::CheckJacobians(wrong_inactive, kPenaltyPoint);
-  EXPECT_TRUE(check_inactive.evaluated);
-  EXPECT_FALSE(check_inactive.ok()) << "a 1e-3 error in an inactive row went unnoticed";
-}
-
 TEST(InequalityResidualPenalty, InactiveSlopesReportTheLinearValueEverywhere) {
   // PenaltyState::inactive_slopes (the projected LM's piecewise model): no max(0, .), so the
   // inactive row 1 is sqrt(rho) (lambda/rho - g) = 2 (0.1 - 0.87) = -1.54 with the active
@@ -235,15 +220,6 @@ TEST(InequalityResidualBarrier, JacobianMatchesCentralDifferences) {
   const double t0 = g[0] / kDelta[0];
   const double expected = std::sqrt(kMu) * (1 - 1 / t0) / std::sqrt(2 * Phi(t0)) * 1.2 / 0.8;
   EXPECT_NEAR(jac[0][0], expected, 1e-13 * std::abs(expected));
-}
-
-TEST(InequalityResidualBarrier, WrongJacobianIsCaught) {
-  Fixture f(InequalityMode::kBarrier);
-  // d r_1 / d x_2 (a barrier row), off by 1e-3.
-  testing::WrongJacobian wrong(std::move(f.cost), 0, 1, 2, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, kBarrierPoint);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r_1 / d x_2 went unnoticed";
 }
 
 }  // namespace

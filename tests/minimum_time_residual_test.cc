@@ -1,6 +1,6 @@
 // MinimumTimeResidual: r = sqrt(2 weight (N - 1) h), so 1/2 r^2 = weight T. The value against
 // the closed form, the Jet derivative against d r / d h = weight (N - 1) / r and against
-// central differences, a wrong Jacobian that the same check catches, and false at h <= 0.
+// central differences, and false at h <= 0 (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/minimum_time_residual.h"
 
 #include <cmath>
@@ -46,15 +46,6 @@ TEST(MinimumTimeResidual, JacobianMatchesCentralDifferences) {
   // 1e-6, so the truncation error s^2 r''' / 6 ~ 1e-9 is well inside it).
   const auto check = testing::CheckJacobians(*cost, {{kH}});
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST(MinimumTimeResidual, WrongJacobianIsCaught) {
-  // d r / d h ~ 14.7; the check is relative to max(1, |J|), so 1e-3 is ~7e-5 > 1e-6.
-  testing::WrongJacobian wrong(MakeAutoDiffCostFunction(MinimumTimeResidual(kWeight, kIntervals)),
-                               0, 0, 0, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, {{kH}});
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r / d h went unnoticed";
 }
 
 TEST(MinimumTimeResidual, ReturnsFalseAtNonPositiveStep) {

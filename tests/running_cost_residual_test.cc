@@ -2,7 +2,7 @@
 // cost 1/2 |r|^2 against c [(x - x_ref)' Q (x - x_ref) + (u - u_ref)' R (u - u_ref)] computed
 // from Q and R directly, the components against a hand-written product with non-symmetric
 // square roots (so a transposed weight would show), the Jet Jacobian against central
-// differences, and wrong Jacobians that the same check catches.
+// differences (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/running_cost_residual.h"
 
 #include <cmath>
@@ -104,23 +104,6 @@ TEST_P(RunningCostTest, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST_P(RunningCostTest, WrongJacobianIsCaught) {
-  // In d r_1 / d h (the sqrt(2 h) factor's derivative, or a zero column when not weighted).
-  testing::WrongJacobian wrong_h(
-      MakeAutoDiffCostFunction(RunningCostResidual(M(), N(), XRef(), URef(), GetParam())), 2, 1, 0,
-      1e-3);
-  const auto check_h = testing::CheckJacobians(wrong_h, kParams);
-  EXPECT_TRUE(check_h.evaluated);
-  EXPECT_FALSE(check_h.ok()) << "a 1e-3 error in d r_1 / d h went unnoticed";
-  // In an off-diagonal weight entry, d r_3 / d u_1.
-  testing::WrongJacobian wrong_u(
-      MakeAutoDiffCostFunction(RunningCostResidual(M(), N(), XRef(), URef(), GetParam())), 1, 3, 1,
-      1e-3);
-  const auto check_u = testing::CheckJacobians(wrong_u, kParams);
-  EXPECT_TRUE(check_u.evaluated);
-  EXPECT_FALSE(check_u.ok()) << "a 1e-3 error in d r_3 / d u_1 went unnoticed";
 }
 
 INSTANTIATE_TEST_SUITE_P(TimeWeighting, RunningCostTest, ::testing::Values(true, false),

@@ -1,8 +1,8 @@
 // TerminalCostResidual: r = sqrt(2) Q^1/2 (x_N - x_ref). The cost 1/2 |r|^2 against
 // (x_N - x_ref)' Q (x_N - x_ref) computed from Q directly, the components and the Jacobian
 // sqrt(2) S against hand-written values for a non-symmetric square root S (so a transposed
-// weight would show), the Jet Jacobian against central differences, and a wrong Jacobian that
-// the same check catches.
+// weight would show), the Jet Jacobian against central differences
+// (its wrong Jacobians: tests/wrong_jacobian_test.cc).
 #include "solver/residuals/terminal_cost_residual.h"
 
 #include <cmath>
@@ -88,15 +88,6 @@ TEST(TerminalCostResidual, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
-}
-
-TEST(TerminalCostResidual, WrongJacobianIsCaught) {
-  // An off-diagonal entry, d r_2 / d x_1.
-  testing::WrongJacobian wrong(MakeAutoDiffCostFunction(TerminalCostResidual(S(), XRef())), 0, 2, 1,
-                               1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r_2 / d x_1 went unnoticed";
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ dirtrel_set_warnings(dirtrel_plugins)
 # dirtrel_check_plugin and a plugin author's own tests run it. Needs the ABI header only.
 add_library(dirtrel_plugin_check STATIC plugin_check.cc)
 target_link_libraries(dirtrel_plugin_check PUBLIC dirtrel_plugin_sdk)
+target_include_directories(dirtrel_plugin_check PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 dirtrel_set_warnings(dirtrel_plugin_check)
 
 # Installed: the SDK target (as dirtrel::plugin_sdk, with the headers in <prefix>/include; the

@@ -7,6 +7,8 @@
 #include <random>
 #include <sstream>
 
+#include "common/format_number.h"
+
 namespace dirtrel {
 namespace {
 
@@ -97,7 +99,7 @@ class Checker {
     for (const ParameterInfo& p : r.Parameters()) {
       parameter_names.push_back(p.name);
       if (!std::isfinite(p.value)) {
-        Problem("parameter '" + p.name + "' has the non-finite value " + Number(p.value));
+        Problem("parameter '" + p.name + "' has the non-finite value " + FormatNumber(p.value));
       }
     }
     CheckNames("Parameters()", parameter_names);
@@ -130,7 +132,7 @@ class Checker {
       std::vector<double> fp(nx_), fm(nx_), jp(static_cast<size_t>(nx_) * nz_, 0.0),
           jm(jp.size(), 0.0), scratch(nx_);
       const std::string moved =
-          " (moving " + namer_.Input(k) + " by +-" + Number(step) + ")" + where;
+          " (moving " + namer_.Input(k) + " by +-" + FormatNumber(step) + ")" + where;
       if (!Call(&RobotModel::Dynamics, zp, fp) || !Call(&RobotModel::Dynamics, zm, fm) ||
           !AllFinite(fp) || !AllFinite(fm)) {
         Problem("Dynamics() failed or returned a non-finite value next to the sample point" +
@@ -155,7 +157,7 @@ class Checker {
                  &report_->worst_jacobian, [&] {
                    return "d " + namer_.Output(i) + " / d " + namer_.Input(k) +
                           (of_hessian ? " (the Jacobian of Hessian())" : "") + ": analytic " +
-                          Number(analytic) + " vs numeric " + Number(numeric) + where;
+                          FormatNumber(analytic) + " vs numeric " + FormatNumber(numeric) + where;
                  });
         }
         for (int j = 0; j < nz_; ++j) {
@@ -166,9 +168,9 @@ class Checker {
           Record(err2, kPluginHessianTolerance, &report_->max_hessian_error,
                  &report_->worst_hessian, [&] {
                    return "d^2 " + namer_.Output(i) + " / d " + namer_.Input(j) + " d " +
-                          namer_.Input(k) + ": analytic " + Number(analytic2) +
-                          " vs numeric (central differences of the Jacobian) " + Number(numeric2) +
-                          where;
+                          namer_.Input(k) + ": analytic " + FormatNumber(analytic2) +
+                          " vs numeric (central differences of the Jacobian) " +
+                          FormatNumber(numeric2) + where;
                  });
         }
       }
@@ -184,9 +186,9 @@ class Checker {
           Record(err, kPluginConsistencyTolerance, &report_->max_symmetry_error,
                  &report_->worst_symmetry, [&] {
                    return "Hessian not symmetric: d^2 " + namer_.Output(i) + " / d " +
-                          namer_.Input(j) + " d " + namer_.Input(k) + " = " + Number(hjk) +
+                          namer_.Input(j) + " d " + namer_.Input(k) + " = " + FormatNumber(hjk) +
                           " but d^2 " + namer_.Output(i) + " / d " + namer_.Input(k) + " d " +
-                          namer_.Input(j) + " = " + Number(hkj) + where;
+                          namer_.Input(j) + " = " + FormatNumber(hkj) + where;
                  });
         }
       }
@@ -204,13 +206,6 @@ class Checker {
   static double RelativeError(double analytic, double reference) {
     const double err = std::abs(analytic - reference) / std::max(1.0, std::abs(reference));
     return std::isnan(err) ? std::numeric_limits<double>::infinity() : err;
-  }
-
-  static std::string Number(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
   }
 
   std::string Where(const std::vector<double>& z) const {
@@ -270,8 +265,9 @@ class Checker {
                    const std::string& where) {
     const double err = RelativeError(value, reference);
     Record(err, kPluginConsistencyTolerance, &report_->max_consistency_error,
-           &report_->worst_consistency,
-           [&] { return what + ": " + Number(value) + " vs " + Number(reference) + where; });
+           &report_->worst_consistency, [&] {
+             return what + ": " + FormatNumber(value) + " vs " + FormatNumber(reference) + where;
+           });
   }
 
   bool Call(DynamicsFn fn, const std::vector<double>& z, std::vector<double>& f) const {

@@ -9,10 +9,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/format_number.h"
 #include "common/join.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
-#include "solver/io/format_number.h"
 #include "solver/problem_names.h"
 
 namespace dirtrel {

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <vector>
 
+#include "common/format_number.h"
 #include "solver/error.h"
-#include "solver/io/format_number.h"
 #include "solver/input_limits.h"
 
 namespace dirtrel {

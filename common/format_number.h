@@ -1,7 +1,7 @@
 // A number for an error message: up to 10 significant digits, as `std::ostream` writes them
 // (1e+300, 0.1, 3.141592654).
-#ifndef DIRTREL_SOLVER_IO_FORMAT_NUMBER_H_
-#define DIRTREL_SOLVER_IO_FORMAT_NUMBER_H_
+#ifndef DIRTREL_COMMON_FORMAT_NUMBER_H_
+#define DIRTREL_COMMON_FORMAT_NUMBER_H_
 
 #include <sstream>
 #include <string>
@@ -17,4 +17,4 @@ inline std::string FormatNumber(double value) {
 
 }  // namespace dirtrel
 
-#endif  // DIRTREL_SOLVER_IO_FORMAT_NUMBER_H_
+#endif  // DIRTREL_COMMON_FORMAT_NUMBER_H_

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace dirtrel {
 
@@ -73,6 +74,16 @@ const char* ToString(Formulation formulation) {
 
 namespace {
 
+constexpr Integrator kIntegrators[] = {Integrator::kEuler, Integrator::kMidpoint, Integrator::kRk4};
+constexpr Method kMethods[] = {Method::kDirtran, Method::kDirtrel};
+constexpr RobustRule kRobustRules[] = {RobustRule::kPaper, RobustRule::kSupport};
+constexpr InequalityMethod kInequalityMethods[] = {InequalityMethod::kPenalty,
+                                                   InequalityMethod::kBarrier};
+constexpr InnerSolver kInnerSolvers[] = {InnerSolver::kProjected, InnerSolver::kCeres,
+                                         InnerSolver::kAuto};
+constexpr Formulation kFormulations[] = {Formulation::kAuto, Formulation::kReduced,
+                                         Formulation::kLifted};
+
 // Finds `name` among the ToString names of `values`.
 template <typename Enum, size_t kCount>
 bool ParseEnum(const std::string& name, const Enum (&values)[kCount], Enum* out) {
@@ -85,36 +96,37 @@ bool ParseEnum(const std::string& name, const Enum (&values)[kCount], Enum* out)
   return false;
 }
 
+template <typename Enum, size_t kCount>
+std::vector<std::string> NamesOf(const Enum (&values)[kCount]) {
+  std::vector<std::string> names;
+  for (Enum value : values) names.push_back(ToString(value));
+  return names;
+}
+
 }  // namespace
 
 bool ParseIntegrator(const std::string& name, Integrator* out) {
-  const Integrator values[] = {Integrator::kEuler, Integrator::kMidpoint, Integrator::kRk4};
-  return ParseEnum(name, values, out);
+  return ParseEnum(name, kIntegrators, out);
 }
-
-bool ParseMethod(const std::string& name, Method* out) {
-  const Method values[] = {Method::kDirtran, Method::kDirtrel};
-  return ParseEnum(name, values, out);
-}
-
+bool ParseMethod(const std::string& name, Method* out) { return ParseEnum(name, kMethods, out); }
 bool ParseRobustRule(const std::string& name, RobustRule* out) {
-  const RobustRule values[] = {RobustRule::kPaper, RobustRule::kSupport};
-  return ParseEnum(name, values, out);
+  return ParseEnum(name, kRobustRules, out);
 }
-
 bool ParseInequalityMethod(const std::string& name, InequalityMethod* out) {
-  const InequalityMethod values[] = {InequalityMethod::kPenalty, InequalityMethod::kBarrier};
-  return ParseEnum(name, values, out);
+  return ParseEnum(name, kInequalityMethods, out);
 }
-
 bool ParseInnerSolver(const std::string& name, InnerSolver* out) {
-  const InnerSolver values[] = {InnerSolver::kProjected, InnerSolver::kCeres, InnerSolver::kAuto};
-  return ParseEnum(name, values, out);
+  return ParseEnum(name, kInnerSolvers, out);
+}
+bool ParseFormulation(const std::string& name, Formulation* out) {
+  return ParseEnum(name, kFormulations, out);
 }
 
-bool ParseFormulation(const std::string& name, Formulation* out) {
-  const Formulation values[] = {Formulation::kAuto, Formulation::kReduced, Formulation::kLifted};
-  return ParseEnum(name, values, out);
-}
+std::vector<std::string> IntegratorNames() { return NamesOf(kIntegrators); }
+std::vector<std::string> MethodNames() { return NamesOf(kMethods); }
+std::vector<std::string> RobustRuleNames() { return NamesOf(kRobustRules); }
+std::vector<std::string> InequalityMethodNames() { return NamesOf(kInequalityMethods); }
+std::vector<std::string> InnerSolverNames() { return NamesOf(kInnerSolvers); }
+std::vector<std::string> FormulationNames() { return NamesOf(kFormulations); }
 
 }  // namespace dirtrel

@@ -8,6 +8,7 @@
 #define DIRTREL_SOLVER_PROBLEM_NAMES_H_
 
 #include <string>
+#include <vector>
 
 #include "solver/problem.h"
 
@@ -27,6 +28,14 @@ bool ParseRobustRule(const std::string& name, RobustRule* out);
 bool ParseInequalityMethod(const std::string& name, InequalityMethod* out);
 bool ParseInnerSolver(const std::string& name, InnerSolver* out);
 bool ParseFormulation(const std::string& name, Formulation* out);
+
+// Every name of an enum, in declaration order, for messages: {"euler", "midpoint", "rk4"}.
+std::vector<std::string> IntegratorNames();
+std::vector<std::string> MethodNames();
+std::vector<std::string> RobustRuleNames();
+std::vector<std::string> InequalityMethodNames();
+std::vector<std::string> InnerSolverNames();
+std::vector<std::string> FormulationNames();
 
 }  // namespace dirtrel
 

@@ -507,7 +507,7 @@ void ParseRobust(Reader* reader, const YAML::Node& node, Problem* problem) {
   if (section.Has("QNl")) robust.QNl = reader->Matrix(section.Get("QNl"), section.Field("QNl"));
   if (section.Has("rule")) {
     robust.rule = ParseName<RobustRule>(reader, section.Get("rule"), section.Field("rule"),
-                                        &ParseRobustRule, {"paper", "support"});
+                                        &ParseRobustRule, RobustRuleNames());
   }
   if (section.Has("weight")) {
     robust.weight = reader->Number(section.Get("weight"), section.Field("weight"));
@@ -560,7 +560,7 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   if (section.Has("inequality_method")) {
     settings->inequality_method = ParseName<InequalityMethod>(
         reader, section.Get("inequality_method"), section.Field("inequality_method"),
-        &ParseInequalityMethod, {"penalty", "barrier"});
+        &ParseInequalityMethod, InequalityMethodNames());
   }
   number("barrier_mu", &settings->barrier_mu);
   number("barrier_delta", &settings->barrier_delta);
@@ -576,12 +576,12 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   if (section.Has("dirtrel_inner_solver")) {
     settings->dirtrel_inner_solver = ParseName<InnerSolver>(
         reader, section.Get("dirtrel_inner_solver"), section.Field("dirtrel_inner_solver"),
-        &ParseInnerSolver, {"projected", "ceres", "auto"});
+        &ParseInnerSolver, InnerSolverNames());
   }
   if (section.Has("formulation")) {
     settings->formulation =
         ParseName<Formulation>(reader, section.Get("formulation"), section.Field("formulation"),
-                               &ParseFormulation, {"auto", "reduced", "lifted"});
+                               &ParseFormulation, FormulationNames());
   }
 }
 
@@ -606,11 +606,11 @@ Problem ParseProblem(Reader* reader, const YAML::Node& root) {
   if (top.Has("parameters")) ParseParameters(reader, top.Get("parameters"), &problem);
   if (top.Has("method")) {
     problem.method = ParseName<Method>(reader, top.Get("method"), "method", &ParseMethod,
-                                       {"dirtran", "dirtrel"});
+                                       MethodNames());
   }
   if (top.Has("integrator")) {
     problem.integrator = ParseName<Integrator>(reader, top.Get("integrator"), "integrator",
-                                               &ParseIntegrator, {"euler", "midpoint", "rk4"});
+                                               &ParseIntegrator, IntegratorNames());
   }
   problem.knots = reader->Integer(top.Require("knots", "knots: 51"), "knots");
   ParseTime(reader, top.Require("time", "time: {min: 1.0, max: 4.0} or time: {fixed: 5.0}"),

@@ -91,10 +91,12 @@ std::string Stem(const std::string& path) {
 void ApplyFlags(dirtrel::Problem* p) {
   using dirtrel::InputError;
   if (!FLAGS_method.empty() && !dirtrel::ParseMethod(FLAGS_method, &p->method)) {
-    throw InputError("--method=" + FLAGS_method + ": use dirtran or dirtrel");
+    throw InputError("--method=" + FLAGS_method + ": use one of " +
+                     dirtrel::Join(dirtrel::MethodNames()));
   }
   if (!FLAGS_integrator.empty() && !dirtrel::ParseIntegrator(FLAGS_integrator, &p->integrator)) {
-    throw InputError("--integrator=" + FLAGS_integrator + ": use euler, midpoint or rk4");
+    throw InputError("--integrator=" + FLAGS_integrator + ": use one of " +
+                     dirtrel::Join(dirtrel::IntegratorNames()));
   }
   using dirtrel::FlagGiven;
   if (FlagGiven("knots")) {
@@ -105,7 +107,8 @@ void ApplyFlags(dirtrel::Problem* p) {
     p->knots = FLAGS_knots;
   }
   if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {
-    throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use paper or support");
+    throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use one of " +
+                     dirtrel::Join(dirtrel::RobustRuleNames()));
   }
   // Each count flag, when given, must be at least 1: 0 is not "the default".
   const std::pair<const char*, int*> counts[] = {
@@ -129,11 +132,13 @@ void ApplyFlags(dirtrel::Problem* p) {
   }
   if (!FLAGS_inner_solver.empty() &&
       !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
-    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres or auto");
+    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use one of " +
+                     dirtrel::Join(dirtrel::InnerSolverNames()));
   }
   if (!FLAGS_formulation.empty() &&
       !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {
-    throw InputError("--formulation=" + FLAGS_formulation + ": use auto, reduced or lifted");
+    throw InputError("--formulation=" + FLAGS_formulation + ": use one of " +
+                     dirtrel::Join(dirtrel::FormulationNames()));
   }
   if (FlagGiven("tolerance")) {
     if (!std::isfinite(FLAGS_tolerance) || !(FLAGS_tolerance > 0.0)) {

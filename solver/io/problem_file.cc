@@ -7,14 +7,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -22,21 +19,18 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/join.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
 #include "solver/io/bounded_file.h"
+#include "solver/io/parse_number.h"
+#include "solver/problem_names.h"
 
 namespace dirtrel {
 namespace {
 
 // "1 entry", "2 entries".
 std::string Entries(size_t n) { return std::to_string(n) + (n == 1 ? " entry" : " entries"); }
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
-  return out;
-}
 
 // Levenshtein distance, case-insensitive: for "did you mean" hints.
 int EditDistance(const std::string& a, const std::string& b) {
@@ -62,43 +56,6 @@ std::string Kind(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsSequence()) return "a list";
   return "a map";
-}
-
-// Parses the number syntax of problem files: a decimal number, YAML's .inf / -.inf, or
-// [-][k*]pi[/k]. Returns false for anything else (including NaN).
-bool ParseNumberText(const std::string& raw, double* out) {
-  const size_t begin = raw.find_first_not_of(" \t");
-  const size_t end = raw.find_last_not_of(" \t");
-  if (begin == std::string::npos) return false;
-  const std::string text = raw.substr(begin, end - begin + 1);
-
-  static const std::regex kInf(R"(([-+]?)\.(inf|Inf|INF))");
-  static const std::regex kDecimal(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-  static const std::regex kPi(
-      R"((-?)\s*(?:(\d+\.?\d*|\.\d+)\s*\*\s*)?pi(?:\s*/\s*(\d+\.?\d*|\.\d+))?)");
-  std::smatch match;
-  if (std::regex_match(text, match, kInf)) {
-    *out = match[1] == "-" ? -std::numeric_limits<double>::infinity()
-                           : std::numeric_limits<double>::infinity();
-    return true;
-  }
-  if (std::regex_match(text, kDecimal)) {
-    errno = 0;
-    const double value = std::strtod(text.c_str(), nullptr);
-    if (errno == ERANGE && std::isinf(value)) return false;  // overflow
-    *out = value;
-    return true;
-  }
-  if (std::regex_match(text, match, kPi)) {
-    const double factor = match[2].matched ? std::strtod(match[2].str().c_str(), nullptr) : 1.0;
-    const double divisor = match[3].matched ? std::strtod(match[3].str().c_str(), nullptr) : 1.0;
-    if (divisor == 0.0) return false;
-    // factor = divisor = 1 gives M_PI exactly; powers of two stay exact.
-    const double value = factor * M_PI / divisor;
-    *out = match[1] == "-" ? -value : value;
-    return true;
-  }
-  return false;
 }
 
 class Reader {
@@ -151,7 +108,7 @@ class Reader {
 
   double Number(const YAML::Node& node, const std::string& field) const {
     double value = 0.0;
-    if (!node.IsScalar() || !ParseNumberText(node.Scalar(), &value)) {
+    if (!node.IsScalar() || !ParseNumber(node.Scalar(), &value)) {
       FailField(node, field,
                 Kind(node) +
                     " is not a number; write a decimal number (1.5, -2e-3, .inf, "
@@ -163,7 +120,7 @@ class Reader {
 
   int Integer(const YAML::Node& node, const std::string& field) const {
     double value = 0.0;
-    if (!node.IsScalar() || !ParseNumberText(node.Scalar(), &value) || !std::isfinite(value) ||
+    if (!node.IsScalar() || !ParseNumber(node.Scalar(), &value) || !std::isfinite(value) ||
         value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max()) {
       FailField(node, field, "expected a whole number, got " + Kind(node));
     }
@@ -421,21 +378,7 @@ void ParseBounds(Reader* reader, const YAML::Node& node, const std::string& path
   }
 }
 
-// A knot index as written (negative counts from the end) -> 0-based index in 0..N-1.
-int ResolveKnot(Reader* reader, const YAML::Node& at, const std::string& field, int index,
-                int knots) {
-  const int resolved = index < 0 ? knots + index : index;
-  if (knots >= 2 && (resolved < 0 || resolved > knots - 1)) {
-    reader->FailField(at, field,
-                      "knot " + std::to_string(index) +
-                          " is out of range for knots: " + std::to_string(knots) + "; use 0.." +
-                          std::to_string(knots - 1) + ", or -" + std::to_string(knots) +
-                          "..-1 counting from the end (-1 is the last knot)");
-  }
-  return resolved;
-}
-
-void ParseObstacles(Reader* reader, const YAML::Node& node, int knots, Problem* problem) {
+void ParseObstacles(Reader* reader, const YAML::Node& node, Problem* problem) {
   const std::string path = "constraints.obstacles";
   const std::string example = "{center: [0.5, 0.2], radius: 0.3, states: [0, 1]}";
   if (!node.IsSequence()) {
@@ -465,20 +408,11 @@ void ParseObstacles(Reader* reader, const YAML::Node& node, int knots, Problem* 
                                     "states: [0, 1] (the state indices of "
                                     "the circle's two coordinates)"),
                     section.Field("states"), "[0, 1]");
-    obstacle.first_knot = 0;
-    obstacle.last_knot = knots - 1;
     if (section.Has("knots")) {
-      const YAML::Node range = section.Get("knots");
-      const std::string range_field = section.Field("knots");
-      const auto [first, last] = IntegerPair(reader, range, range_field, "[1, -2]");
-      obstacle.first_knot = ResolveKnot(reader, range, range_field, first, knots);
-      obstacle.last_knot = ResolveKnot(reader, range, range_field, last, knots);
-      if (knots >= 2 && obstacle.first_knot > obstacle.last_knot) {
-        reader->FailField(range, range_field,
-                          "first knot " + std::to_string(obstacle.first_knot) +
-                              " comes after last knot " + std::to_string(obstacle.last_knot) +
-                              "; give [first, last] with first <= last");
-      }
+      // As written: N may still change (--knots), so FillDefaults resolves the range and
+      // ValidateProblem checks it.
+      std::tie(obstacle.first_knot, obstacle.last_knot) =
+          IntegerPair(reader, section.Get("knots"), section.Field("knots"), "[1, -2]");
     }
     problem->obstacles.push_back(obstacle);
   }
@@ -505,7 +439,7 @@ void ParseConstraints(Reader* reader, const YAML::Node& node, Problem* problem) 
                 &problem->state_bounds);
   }
   if (section.Has("obstacles")) {
-    ParseObstacles(reader, section.Get("obstacles"), problem->knots, problem);
+    ParseObstacles(reader, section.Get("obstacles"), problem);
   }
 }
 
@@ -526,8 +460,9 @@ void ParseCosts(Reader* reader, const YAML::Node& node, Problem* problem) {
                             running.Field("Q"));
     cost.R = reader->Matrix(running.Require("R", "R: [[0.1]] (zeros for no input cost)"),
                             running.Field("R"));
-    cost.x_ref = running.Has("x_ref") ? reader->Vector(running.Get("x_ref"), running.Field("x_ref"))
-                                      : problem->goal;
+    if (running.Has("x_ref")) {
+      cost.x_ref = reader->Vector(running.Get("x_ref"), running.Field("x_ref"));
+    }
     if (running.Has("u_ref")) {
       cost.u_ref = reader->Vector(running.Get("u_ref"), running.Field("u_ref"));
     }
@@ -542,9 +477,9 @@ void ParseCosts(Reader* reader, const YAML::Node& node, Problem* problem) {
     TerminalCost& cost = problem->terminal;
     cost.enabled = true;
     cost.Q = reader->Matrix(terminal.Require("Q", "Q: {diag: [...]}"), terminal.Field("Q"));
-    cost.x_ref = terminal.Has("x_ref")
-                     ? reader->Vector(terminal.Get("x_ref"), terminal.Field("x_ref"))
-                     : problem->goal;
+    if (terminal.Has("x_ref")) {
+      cost.x_ref = reader->Vector(terminal.Get("x_ref"), terminal.Field("x_ref"));
+    }
   }
 }
 
@@ -565,16 +500,14 @@ void ParseRobust(Reader* reader, const YAML::Node& node, Problem* problem) {
                                             "D: [[0.04]] (the disturbance set "
                                             "w' D^-1 w <= 1)"),
                             section.Field("D"));
+  // Absent ones stay empty: FillDefaults sizes E1 and copies lqr's weights.
   if (section.Has("E1")) robust.E1 = reader->Matrix(section.Get("E1"), section.Field("E1"));
-  robust.Ql =
-      section.Has("Ql") ? reader->Matrix(section.Get("Ql"), section.Field("Ql")) : problem->lqr.Q;
-  robust.Rl =
-      section.Has("Rl") ? reader->Matrix(section.Get("Rl"), section.Field("Rl")) : problem->lqr.R;
-  robust.QNl = section.Has("QNl") ? reader->Matrix(section.Get("QNl"), section.Field("QNl"))
-                                  : problem->lqr.QN;
+  if (section.Has("Ql")) robust.Ql = reader->Matrix(section.Get("Ql"), section.Field("Ql"));
+  if (section.Has("Rl")) robust.Rl = reader->Matrix(section.Get("Rl"), section.Field("Rl"));
+  if (section.Has("QNl")) robust.QNl = reader->Matrix(section.Get("QNl"), section.Field("QNl"));
   if (section.Has("rule")) {
     robust.rule = ParseName<RobustRule>(reader, section.Get("rule"), section.Field("rule"),
-                                        &ParseRobustRule, {"paper", "support"});
+                                        &ParseRobustRule, RobustRuleNames());
   }
   if (section.Has("weight")) {
     robust.weight = reader->Number(section.Get("weight"), section.Field("weight"));
@@ -627,7 +560,7 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   if (section.Has("inequality_method")) {
     settings->inequality_method = ParseName<InequalityMethod>(
         reader, section.Get("inequality_method"), section.Field("inequality_method"),
-        &ParseInequalityMethod, {"penalty", "barrier"});
+        &ParseInequalityMethod, InequalityMethodNames());
   }
   number("barrier_mu", &settings->barrier_mu);
   number("barrier_delta", &settings->barrier_delta);
@@ -643,12 +576,12 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   if (section.Has("dirtrel_inner_solver")) {
     settings->dirtrel_inner_solver = ParseName<InnerSolver>(
         reader, section.Get("dirtrel_inner_solver"), section.Field("dirtrel_inner_solver"),
-        &ParseInnerSolver, {"projected", "ceres", "auto", "quasi_newton"});
+        &ParseInnerSolver, InnerSolverNames());
   }
   if (section.Has("formulation")) {
     settings->formulation =
         ParseName<Formulation>(reader, section.Get("formulation"), section.Field("formulation"),
-                               &ParseFormulation, {"auto", "reduced", "lifted"});
+                               &ParseFormulation, FormulationNames());
   }
 }
 
@@ -673,11 +606,11 @@ Problem ParseProblem(Reader* reader, const YAML::Node& root) {
   if (top.Has("parameters")) ParseParameters(reader, top.Get("parameters"), &problem);
   if (top.Has("method")) {
     problem.method = ParseName<Method>(reader, top.Get("method"), "method", &ParseMethod,
-                                       {"dirtran", "dirtrel"});
+                                       MethodNames());
   }
   if (top.Has("integrator")) {
     problem.integrator = ParseName<Integrator>(reader, top.Get("integrator"), "integrator",
-                                               &ParseIntegrator, {"euler", "midpoint", "rk4"});
+                                               &ParseIntegrator, IntegratorNames());
   }
   problem.knots = reader->Integer(top.Require("knots", "knots: 51"), "knots");
   ParseTime(reader, top.Require("time", "time: {min: 1.0, max: 4.0} or time: {fixed: 5.0}"),

@@ -16,6 +16,7 @@
 
 #include <gflags/gflags.h>
 
+#include "common/join.h"
 #include "plugins/loader.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
@@ -28,6 +29,7 @@
 #include "solver/io/solution_json.h"
 #include "solver/io/trajectory_csv.h"
 #include "solver/prepare_problem.h"
+#include "solver/problem_names.h"
 #include "solver/solve.h"
 #include "solver/transcription/initial_guess.h"
 #include "solver/tools/tool_main.h"
@@ -90,10 +92,12 @@ std::string Stem(const std::string& path) {
 void ApplyFlags(dirtrel::Problem* p) {
   using dirtrel::InputError;
   if (!FLAGS_method.empty() && !dirtrel::ParseMethod(FLAGS_method, &p->method)) {
-    throw InputError("--method=" + FLAGS_method + ": use dirtran or dirtrel");
+    throw InputError("--method=" + FLAGS_method + ": use one of " +
+                     dirtrel::Join(dirtrel::MethodNames()));
   }
   if (!FLAGS_integrator.empty() && !dirtrel::ParseIntegrator(FLAGS_integrator, &p->integrator)) {
-    throw InputError("--integrator=" + FLAGS_integrator + ": use euler, midpoint or rk4");
+    throw InputError("--integrator=" + FLAGS_integrator + ": use one of " +
+                     dirtrel::Join(dirtrel::IntegratorNames()));
   }
   using dirtrel::FlagGiven;
   if (FlagGiven("knots")) {
@@ -101,14 +105,11 @@ void ApplyFlags(dirtrel::Problem* p) {
       throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
                        std::to_string(dirtrel::kMaxKnots));
     }
-    for (auto& o : p->obstacles) {
-      // Knot ranges that ended at the last knot keep ending there.
-      if (o.last_knot == p->knots - 1) o.last_knot = FLAGS_knots - 1;
-    }
     p->knots = FLAGS_knots;
   }
   if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {
-    throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use paper or support");
+    throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use one of " +
+                     dirtrel::Join(dirtrel::RobustRuleNames()));
   }
   // Each count flag, when given, must be at least 1: 0 is not "the default".
   const std::pair<const char*, int*> counts[] = {
@@ -132,11 +133,13 @@ void ApplyFlags(dirtrel::Problem* p) {
   }
   if (!FLAGS_inner_solver.empty() &&
       !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
-    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use projected, ceres, auto or quasi_newton");
+    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use one of " +
+                     dirtrel::Join(dirtrel::InnerSolverNames()));
   }
   if (!FLAGS_formulation.empty() &&
       !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {
-    throw InputError("--formulation=" + FLAGS_formulation + ": use auto, reduced or lifted");
+    throw InputError("--formulation=" + FLAGS_formulation + ": use one of " +
+                     dirtrel::Join(dirtrel::FormulationNames()));
   }
   if (FlagGiven("tolerance")) {
     if (!std::isfinite(FLAGS_tolerance) || !(FLAGS_tolerance > 0.0)) {
@@ -160,19 +163,13 @@ void PrintIteration(const dirtrel::OuterIterationRecord& r) {
   std::fflush(stdout);
 }
 
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? "(none)" : out;
-}
-
 void PrintRobot(const dirtrel::RobotModel& robot, const std::string& path) {
   std::printf("%s (nx %d, nu %d, nw %d)\n", robot.Name().c_str(), robot.NumStates(),
               robot.NumInputs(), robot.NumDisturbances());
   std::printf("  file          %s\n", path.c_str());
-  std::printf("  states        %s\n", JoinNames(robot.StateNames()).c_str());
-  std::printf("  inputs        %s\n", JoinNames(robot.InputNames()).c_str());
-  std::printf("  disturbances  %s\n", JoinNames(robot.DisturbanceNames()).c_str());
+  std::printf("  states        %s\n", dirtrel::Join(robot.StateNames(), "(none)").c_str());
+  std::printf("  inputs        %s\n", dirtrel::Join(robot.InputNames(), "(none)").c_str());
+  std::printf("  disturbances  %s\n", dirtrel::Join(robot.DisturbanceNames(), "(none)").c_str());
   const std::vector<dirtrel::ParameterInfo> parameters = robot.Parameters();
   std::printf("  parameters%s\n", parameters.empty() ? "    (none)" : "");
   for (const auto& p : parameters) {
@@ -185,7 +182,7 @@ void PrintRobot(const dirtrel::RobotModel& robot, const std::string& path) {
 // the order the loader searches it (the first robot of a name is the one a problem file gets).
 int ListRobots() {
   const std::vector<std::string> search_path = dirtrel::RobotSearchPath(FLAGS_plugin_dir);
-  std::printf("robot plugin search path: %s\n", JoinNames(search_path).c_str());
+  std::printf("robot plugin search path: %s\n", dirtrel::Join(search_path, "(none)").c_str());
   int count = 0;
   if (!FLAGS_robot_path.empty()) {
     PrintRobot(*dirtrel::LoadRobotFromFile(FLAGS_robot_path), FLAGS_robot_path);

@@ -63,3 +63,6 @@ add_dependencies(output_directory_test dirtrel_simulate)
 add_test(NAME docs_links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_links.py
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_links PROPERTIES LABELS docs)
+
+# The URDF robot's chain library (robots/urdf/).
+target_link_libraries(rigid_body_dynamics_test PRIVATE dirtrel_urdf)

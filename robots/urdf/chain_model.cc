@@ -1,0 +1,44 @@
+#include "robots/urdf/chain_model.h"
+
+namespace dirtrel {
+namespace urdf {
+
+// m = m1 + m2, c = (m1 c1 + m2 c2) / m,
+// I = sum_k I_k + m_k (|d_k|^2 1 - d_k d_k^T),  d_k = c_k - c.
+BodyInertia BodyInertia::operator+(const BodyInertia& other) const {
+  BodyInertia sum;
+  sum.mass = mass + other.mass;
+  if (sum.mass <= 0.0) return sum;
+  sum.com = (mass * com + other.mass * other.com) / sum.mass;
+  sum.inertia = inertia + other.inertia;
+  for (const BodyInertia* b : {this, &other}) {
+    const Eigen::Vector3d d = b->com - sum.com;
+    sum.inertia += b->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  return sum;
+}
+
+BodyInertia BodyInertia::Transformed(const Eigen::Matrix3d& rotation,
+                                     const Eigen::Vector3d& position) const {
+  BodyInertia out;
+  out.mass = mass;
+  out.com = rotation * com + position;
+  out.inertia = rotation * inertia * rotation.transpose();
+  return out;
+}
+
+const Frame* ChainModel::FindFrame(const std::string& name) const {
+  for (const Frame& f : frames) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+std::string ChainModel::FrameNames() const {
+  std::string out;
+  for (const Frame& f : frames) out += (out.empty() ? "" : ", ") + f.name;
+  return out;
+}
+
+}  // namespace urdf
+}  // namespace dirtrel

@@ -23,6 +23,7 @@ dirtrel_set_warnings(dirtrel_plugins)
 set_target_properties(dirtrel_plugin_sdk PROPERTIES EXPORT_NAME plugin_sdk)
 install(TARGETS dirtrel_plugin_sdk EXPORT dirtrelTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES include/dirtrel/robot_model.h include/dirtrel/plugin_exports.h
+install(FILES include/dirtrel/robot_model.h include/dirtrel/robot_configuration.h
+              include/dirtrel/plugin_exports.h
               include/dirtrel/sdk.h include/dirtrel/constant.h plugin_check.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dirtrel)

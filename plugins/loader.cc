@@ -75,6 +75,11 @@ std::vector<std::string> RobotSearchPath(const std::string& flag_value) {
 }
 
 std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path) {
+  return LoadRobotFromFile(path, RobotConfiguration());
+}
+
+std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path,
+                                              const RobotConfiguration& configuration) {
   boost::system::error_code ec;
   if (!fs::exists(path, ec)) {
     throw PluginError("robot plugin '" + path +
@@ -124,7 +129,18 @@ std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path) {
   }
   auto loaded = std::make_shared<LoadedRobot>();
   loaded->library = library;
-  loaded->model = library->get_alias<CreateRobotFunction>(kCreateRobotSymbol)();
+  if (configuration.empty()) {
+    loaded->model = library->get_alias<CreateRobotFunction>(kCreateRobotSymbol)();
+  } else if (!library->has(kCreateConfiguredRobotSymbol)) {
+    throw PluginError("robot plugin '" + path + "' takes no model file or options (it does not "
+                      "export '" + kCreateConfiguredRobotSymbol + "'). Write robot: <name> "
+                      "without file: or other keys.");
+  } else {
+    std::string error;
+    loaded->model = library->get_alias<CreateConfiguredRobotFunction>(
+        kCreateConfiguredRobotSymbol)(configuration, &error);
+    if (!loaded->model) throw PluginError("robot plugin '" + path + "': " + error);
+  }
   if (!loaded->model) {
     throw PluginError("robot plugin '" + path + "': its factory returned no robot");
   }
@@ -134,12 +150,18 @@ std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path) {
 
 std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
                                       const std::vector<std::string>& search_path) {
+  return LoadRobot(name, search_path, RobotConfiguration());
+}
+
+std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
+                                      const std::vector<std::string>& search_path,
+                                      const RobotConfiguration& configuration) {
   // First the conventional file name, directory by directory.
   for (const auto& dir : search_path) {
     const fs::path candidate = fs::path(dir) / (kPluginPrefix + name + kPluginExtension);
     boost::system::error_code ec;
     if (fs::exists(candidate, ec)) {
-      auto robot = LoadRobotFromFile(candidate.string());
+      auto robot = LoadRobotFromFile(candidate.string(), configuration);
       if (robot->Name() != name) {
         throw PluginError("robot plugin '" + candidate.string() + "' calls itself '" +
                           robot->Name() + "', not '" + name + "'. Rename the file or the robot.");
@@ -151,7 +173,7 @@ std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
   std::vector<std::string> problems;
   const std::vector<RobotListing> all = ListRobots(search_path, &problems);
   for (const auto& listing : all) {
-    if (listing.name == name) return LoadRobotFromFile(listing.path);
+    if (listing.name == name) return LoadRobotFromFile(listing.path, configuration);
   }
   std::vector<std::string> names;
   for (const auto& listing : all) names.push_back(listing.name + " (" + listing.path + ")");

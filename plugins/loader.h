@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "dirtrel/robot_configuration.h"
 #include "dirtrel/robot_model.h"
 
 namespace dirtrel {
@@ -41,10 +42,19 @@ std::string DefaultRobotDirectory();
 // factory symbol, wrong ABI version, or a factory that returned nothing.
 std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path);
 
+// The same, handing the plugin a model file and options (dirtrel/robot_configuration.h); an
+// empty `configuration` is the call above. Also throws PluginError when the plugin does not
+// take a configuration, or its configured factory refuses this one (with the plugin's reason).
+std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path,
+                                              const RobotConfiguration& configuration);
+
 // Loads the robot called `name` from the first directory of `search_path` that has it.
 // Throws PluginError listing the robots that are available when none matches.
 std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
                                       const std::vector<std::string>& search_path);
+std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
+                                      const std::vector<std::string>& search_path,
+                                      const RobotConfiguration& configuration);
 
 struct RobotListing {
   std::string name;

@@ -9,6 +9,7 @@ PACKAGES=(
   libgoogle-glog-dev libgflags-dev
   libboost-filesystem-dev libboost-dev
   libyaml-cpp-dev
+  liburdfdom-dev
   libgtest-dev googletest
   gnuplot-nox
   python3

@@ -13,8 +13,9 @@ PreparedProblem PrepareProblem(ProblemFile file, const std::vector<std::string>&
   PreparedProblem out;
   out.problem = std::move(file.problem);
   out.lines = std::move(file.lines);
-  out.robot = robot_path.empty() ? LoadRobot(out.problem.robot, search_path)
-                                 : LoadRobotFromFile(robot_path);
+  const RobotConfiguration& configuration = out.problem.robot_configuration;
+  out.robot = robot_path.empty() ? LoadRobot(out.problem.robot, search_path, configuration)
+                                 : LoadRobotFromFile(robot_path, configuration);
   ApplyRobotParameters(out.problem, out.robot.get(), &out.lines);
   FillRobotDefaults(*out.robot, &out.problem);
   ValidateProblem(out.problem, *out.robot, &out.lines);

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "dirtrel/robot_configuration.h"
+
 namespace dirtrel {
 
 enum class Integrator { kEuler, kMidpoint, kRk4 };
@@ -158,6 +160,9 @@ struct SimulationSpec {
 struct Problem {
   std::string source;  // the file it came from, for messages
   std::string robot;
+  // The model file and options of `robot: {plugin: ..., file: ..., key: value}`; empty for
+  // `robot: <name>` (dirtrel/robot_configuration.h).
+  RobotConfiguration robot_configuration;
   // Robot parameters, applied in this order (a value overrides the plugin's default).
   std::vector<std::pair<std::string, double>> parameters;
   Integrator integrator = Integrator::kMidpoint;

@@ -28,7 +28,7 @@ foreach(src ${DIRTREL_TESTS})
   dirtrel_set_warnings(${name})
   # Tests need the plugins (and the solver binary, for command-line tests) to be built.
   add_dependencies(${name} dirtrel_robot_pendulum dirtrel_robot_cartpole dirtrel_robot_linear
-                           dirtrel_robot_quadrotor
+                           dirtrel_robot_quadrotor dirtrel_robot_urdf
                            dirtrel_solve)
   foreach(p ${DIRTREL_TEST_PLUGINS})
     get_filename_component(pname ${p} NAME_WE)

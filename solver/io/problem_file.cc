@@ -652,6 +652,44 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
   }
 }
 
+// robot: <name>, or robot: {plugin: <name>, file: <model file>, <option>: <value>, ...}. A
+// relative file is resolved against the problem file's directory.
+void ParseRobot(Reader* reader, const YAML::Node& node, Problem* problem) {
+  if (!node.IsMap()) {
+    problem->robot = reader->Text(node, "robot");
+    if (problem->robot.empty()) {
+      reader->FailField(node, "robot", "is empty; give a robot plugin's name");
+    }
+    return;
+  }
+  const char* example = "robot: {plugin: urdf, file: ../robots/two_link.urdf}";
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) {
+      reader->Fail(entry.first, "a key of 'robot' must be a plain name, like " +
+                                    std::string(example));
+    }
+    const std::string key = entry.first.Scalar(), field = "robot." + key;
+    if (reader->LineOf(field) > 0) reader->Fail(entry.first, "duplicate key '" + field + "'");
+    reader->Record(field, entry.first);
+    const std::string value = reader->Text(entry.second, field);
+    if (key == "plugin") {
+      problem->robot = value;
+    } else if (key == "file") {
+      std::filesystem::path file(value);
+      if (file.is_relative()) {
+        file = (std::filesystem::path(reader->source()).parent_path() / file).lexically_normal();
+      }
+      problem->robot_configuration.model_file = file.string();
+    } else {
+      problem->robot_configuration.options[key] = value;
+    }
+  }
+  if (problem->robot.empty()) {
+    reader->Fail(node, "the 'robot' map needs 'plugin', the robot plugin's name: " +
+                           std::string(example));
+  }
+}
+
 Problem ParseProblem(Reader* reader, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) {
     throw InputError(reader->source() +
@@ -665,11 +703,7 @@ Problem ParseProblem(Reader* reader, const YAML::Node& root) {
               "");
   Problem problem;
   problem.source = reader->source();
-  problem.robot =
-      reader->Text(top.Require("robot", "robot: pendulum (a robot plugin's name)"), "robot");
-  if (problem.robot.empty()) {
-    reader->FailField(top.Get("robot"), "robot", "is empty; give a robot plugin's name");
-  }
+  ParseRobot(reader, top.Require("robot", "robot: pendulum (a robot plugin's name)"), &problem);
   if (top.Has("parameters")) ParseParameters(reader, top.Get("parameters"), &problem);
   if (top.Has("method")) {
     problem.method = ParseName<Method>(reader, top.Get("method"), "method", &ParseMethod,

@@ -2,7 +2,9 @@
 //
 // A problem file says what to solve. The shipped ones are in data/problems/; a minimal one:
 //
-//   robot: pendulum                  # plugin name (required)
+//   robot: pendulum                  # plugin name (required); or, for a plugin that reads a
+//                                    # model file: {plugin: urdf, file: arm.urdf, key: value}
+//                                    # (file relative to this file's directory)
 //   knots: 51                        # N >= 2 (required)
 //   time: {min: 1.0, max: 4.0}       # or {fixed: T} (required)
 //   x0: [0, 0]                       # (required)

@@ -11,6 +11,7 @@
 //
 // Exit codes: 0 every plugin passed; 1 a check failed; 2 bad input (no file given, a file that
 // is missing or not a robot plugin, a bad flag).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -31,6 +32,12 @@ DEFINE_double(range, dirtrel::testing::kPluginSampleRange,
               "Sample box: x and u entries uniform in [-range, range]. Must be finite, > 0.");
 DEFINE_double(disturbance_range, dirtrel::testing::kPluginDisturbanceRange,
               "Sample box: w entries uniform in [-range, range]. Must be finite, >= 0.");
+DEFINE_string(model_file, "",
+              "Hand the plugin this model file (a plugin that reads one, e.g. urdf); as `file:` "
+              "in a problem file's robot: map.");
+DEFINE_string(options, "",
+              "Plugin options key=value,key=value (e.g. disturbance_frame=tip); as the other "
+              "keys of a problem file's robot: map.");
 
 namespace {
 
@@ -42,6 +49,7 @@ constexpr const char* kUsage =
     "checks robot plugins: dimensions and names, finite values, first and second derivatives\n"
     "against central differences (the test suite's check)\n"
     "  dirtrel_check_plugin PATH... [--samples=N] [--seed=S] [--range=R] [--disturbance_range=R]\n"
+    "                      [--model_file=FILE] [--options=key=value,...]\n"
     "exit codes: 0 pass, 1 a check failed, 2 bad input (missing file, not a plugin, bad flag)";
 
 std::string Join(const std::vector<std::string>& items) {
@@ -59,10 +67,30 @@ void Row(const char* check, bool pass, double error, double tolerance) {
   }
 }
 
+// --model_file and --options as a RobotConfiguration. Throws PluginError on a malformed option.
+dirtrel::RobotConfiguration Configuration() {
+  dirtrel::RobotConfiguration c;
+  c.model_file = FLAGS_model_file;
+  std::string item;
+  for (size_t begin = 0; begin <= FLAGS_options.size() && !FLAGS_options.empty();) {
+    const size_t end = std::min(FLAGS_options.find(',', begin), FLAGS_options.size());
+    item = FLAGS_options.substr(begin, end - begin);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw dirtrel::PluginError("--options: '" + item + "' is not key=value; write e.g. "
+                                 "--options=disturbance_frame=tip");
+    }
+    c.options[item.substr(0, eq)] = item.substr(eq + 1);
+    begin = end + 1;
+  }
+  return c;
+}
+
 // Checks one plugin file and prints its report. Returns an exit code.
 int CheckOne(const std::string& path) {
   std::printf("dirtrel_check_plugin: %s\n", path.c_str());
-  const std::shared_ptr<dirtrel::RobotModel> robot = dirtrel::LoadRobotFromFile(path);
+  const std::shared_ptr<dirtrel::RobotModel> robot =
+      dirtrel::LoadRobotFromFile(path, Configuration());
   const dirtrel::RobotModel& r = *robot;
   std::printf("  robot          %s (robot ABI version %d)\n", r.Name().c_str(),
               dirtrel::kRobotAbiVersion);
@@ -168,7 +196,7 @@ bool ParseArguments(int argc, char** argv, std::vector<std::string>* paths, bool
     if (gflags::SetCommandLineOption(name.c_str(), flag.substr(eq + 1).c_str()).empty()) {
       std::fprintf(stderr,
                    "error: unknown flag or bad value '%s'. Flags: --samples=N, --seed=S, "
-                   "--range=R, --disturbance_range=R\n",
+                   "--range=R, --disturbance_range=R, --model_file=FILE, --options=k=v,...\n",
                    arg.c_str());
       return false;
     }

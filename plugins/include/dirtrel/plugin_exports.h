@@ -13,6 +13,7 @@
 
 #include <boost/dll/alias.hpp>
 
+#include "dirtrel/robot_configuration.h"
 #include "dirtrel/robot_model.h"
 
 namespace dirtrel {
@@ -25,5 +26,11 @@ inline int ExportedAbiVersion() { return kRobotAbiVersion; }
 #define DIRTREL_EXPORT_ROBOT(factory)                                                  \
   BOOST_DLL_ALIAS(::dirtrel::plugin_detail::ExportedAbiVersion, dirtrel_robot_abi_version) \
   BOOST_DLL_ALIAS(factory, dirtrel_create_robot)
+
+// Optional, beside DIRTREL_EXPORT_ROBOT: `factory` names a function
+// `std::unique_ptr<dirtrel::RobotModel>(const dirtrel::RobotConfiguration&, std::string* error)`
+// that builds the robot from a model file and options (dirtrel/robot_configuration.h).
+#define DIRTREL_EXPORT_CONFIGURED_ROBOT(factory) \
+  BOOST_DLL_ALIAS(factory, dirtrel_create_configured_robot_v1)
 
 #endif  // DIRTREL_PLUGIN_EXPORTS_H_

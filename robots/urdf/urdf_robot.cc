@@ -1,0 +1,213 @@
+#include "robots/urdf/urdf_robot.h"
+
+#include <cmath>
+#include <utility>
+
+#include "robots/urdf/chunked_derivatives.h"
+#include "robots/urdf/rigid_body_dynamics.h"
+#include "robots/urdf/urdf_chain_parser.h"
+
+namespace dirtrel {
+namespace urdf {
+namespace {
+
+// Jet lanes per chunk: 8 covers a 2-link arm (nz = 9) in 2 chunks and a 7-joint arm (nz = 24)
+// in 3, so the Hessian takes 3 and 6 nested evaluations of 81 coefficients each.
+constexpr int kLanes = 8;
+
+// Dynamics() and Jacobian() compute in long double. In double, rounding of the large torques
+// near the base (77 N m of gravity at the iiwa's shoulder) reaches the light wrist through
+// M^{-1} (entries up to ~200 / (kg m^2)) as ~1e-12 rad/s^2 of noise in qdd: harmless to the
+// solver, but central differences with step 1e-6 (dirtrel_check_plugin, the plugin test) turn
+// it into derivative errors of ~1e-6, the check's tolerance. Long double (64-bit mantissa)
+// makes that noise 2000 times smaller; the results are rounded to double once. The Hessian's
+// nested Jets stay double: it is checked against differences of Jacobian(), not of itself.
+using Precise = long double;
+
+constexpr const char* kDisturbanceFrameOption = "disturbance_frame";
+constexpr const char* kPayloadLinkOption = "payload_link";
+
+int FrameIndex(const ChainModel& chain, const std::string& name, const std::string& source,
+               const char* option) {
+  for (size_t i = 0; i < chain.frames.size(); ++i) {
+    if (chain.frames[i].name == name) return static_cast<int>(i);
+  }
+  throw UrdfError(source + ": robot option " + option + ": no link named '" + name +
+                  "'. The links of this URDF are: " + chain.FrameNames());
+}
+
+bool AllFinite(const double* v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<UrdfRobot> UrdfRobot::Create(const RobotConfiguration& configuration) {
+  if (configuration.model_file.empty()) {
+    throw UrdfError("the urdf robot needs a model file: robot: {plugin: urdf, file: arm.urdf, "
+                    "disturbance_frame: <link>}");
+  }
+  return FromChain(ParseUrdfFile(configuration.model_file), configuration.model_file,
+                   configuration.options);
+}
+
+std::unique_ptr<UrdfRobot> UrdfRobot::FromChain(
+    ChainModel chain, const std::string& source,
+    const std::map<std::string, std::string>& options) {
+  for (const auto& option : options) {
+    if (option.first != kDisturbanceFrameOption && option.first != kPayloadLinkOption) {
+      throw UrdfError(source + ": the urdf robot has no option '" + option.first +
+                      "'; its options are " + kDisturbanceFrameOption + " and " +
+                      kPayloadLinkOption);
+    }
+  }
+  const auto frame = options.find(kDisturbanceFrameOption);
+  if (frame == options.end()) {
+    throw UrdfError(source + ": the urdf robot needs the option " + kDisturbanceFrameOption +
+                    ", the link where the disturbance force acts (robot: {plugin: urdf, file: "
+                    "..., disturbance_frame: <link>}); the links are: " + chain.FrameNames());
+  }
+  const int disturbance = FrameIndex(chain, frame->second, source, kDisturbanceFrameOption);
+  const auto payload = options.find(kPayloadLinkOption);
+  const int payload_frame = payload == options.end()
+                                ? disturbance
+                                : FrameIndex(chain, payload->second, source, kPayloadLinkOption);
+  return std::unique_ptr<UrdfRobot>(new UrdfRobot(std::move(chain), disturbance, payload_frame));
+}
+
+UrdfRobot::UrdfRobot(ChainModel chain, int disturbance_frame, int payload_frame)
+    : chain_(std::move(chain)),
+      disturbance_frame_(disturbance_frame),
+      payload_frame_(payload_frame),
+      payload_mass_(chain_.frames[payload_frame].inertia.mass) {}
+
+void UrdfRobot::UpdateBodies() {
+  for (BodyInertia& b : chain_.bodies) b = BodyInertia();
+  for (size_t i = 0; i < chain_.frames.size(); ++i) {
+    const Frame& f = chain_.frames[i];
+    BodyInertia inertia = f.inertia;
+    if (static_cast<int>(i) == payload_frame_) {
+      if (f.inertia.mass > 0.0) {
+        inertia.inertia *= payload_mass_ / f.inertia.mass;
+      } else {
+        inertia.com = f.position;
+        inertia.inertia.setZero();
+      }
+      inertia.mass = payload_mass_;
+    }
+    chain_.bodies[f.body] = chain_.bodies[f.body] + inertia;
+  }
+}
+
+std::vector<double> UrdfRobot::EffortLimits() const {
+  std::vector<double> out;
+  for (const ChainJoint& j : chain_.joints) out.push_back(j.effort);
+  return out;
+}
+
+std::vector<std::string> UrdfRobot::StateNames() const {
+  std::vector<std::string> names;
+  for (const ChainJoint& j : chain_.joints) names.push_back(j.name);
+  for (const ChainJoint& j : chain_.joints) names.push_back(j.name + "_dot");
+  return names;
+}
+
+std::vector<std::string> UrdfRobot::InputNames() const {
+  std::vector<std::string> names;
+  for (const ChainJoint& j : chain_.joints) {
+    names.push_back(j.name + (j.type == JointType::kRevolute ? "_torque" : "_force"));
+  }
+  return names;
+}
+
+std::vector<std::string> UrdfRobot::DisturbanceNames() const {
+  const std::string& frame = disturbance_frame().name;
+  return {frame + "_force_x", frame + "_force_y", frame + "_force_z"};
+}
+
+std::vector<ParameterInfo> UrdfRobot::Parameters() const {
+  return {{"payload_mass", "kg", "mass of link " + chain_.frames[payload_frame_].name,
+           payload_mass_},
+          {"g", "m/s^2", "gravitational acceleration (along -z of the root link)",
+           -chain_.gravity.z()}};
+}
+
+bool UrdfRobot::SetParameter(const std::string& name, double value, std::string* error) {
+  if (name != "payload_mass" && name != "g") {
+    if (error) *error = "robot 'urdf' has no parameter '" + name + "'; it has: payload_mass g";
+    return false;
+  }
+  if (!std::isfinite(value) || value < 0.0) {
+    if (error) {
+      *error = "parameter '" + name + "' of robot 'urdf' must be non-negative, got " +
+               std::to_string(value);
+    }
+    return false;
+  }
+  if (name == "g") {
+    chain_.gravity = Eigen::Vector3d(0.0, 0.0, -value);
+  } else {
+    payload_mass_ = value;
+    UpdateBodies();
+  }
+  return true;
+}
+
+template <typename T>
+bool UrdfRobot::Evaluate(const T* z, T* xdot) const {
+  const int n = chain_.NumJoints();
+  const T* q = z;
+  const T* qd = z + n;
+  const T* u = z + 2 * n;
+  const T* w = z + 3 * n;
+  const ChainPose<T> pose = ForwardKinematics(chain_, q);
+  std::vector<T> tau(n);
+  for (int i = 0; i < n; ++i) tau[i] = u[i] - sdk::Constant<T>(chain_.joints[i].damping) * qd[i];
+  AddFrameForceTorques(chain_, pose, disturbance_frame(), w, tau.data());
+  for (int i = 0; i < n; ++i) xdot[i] = qd[i];
+  return ForwardDynamics(chain_, pose, qd, tau.data(), xdot + n);
+}
+
+std::vector<double> UrdfRobot::Stack(const double* x, const double* u, const double* w) const {
+  const int nx = NumStates(), nu = NumInputs();
+  std::vector<double> z(nx + nu + 3);
+  std::copy(x, x + nx, z.begin());
+  std::copy(u, u + nu, z.begin() + nx);
+  std::copy(w, w + 3, z.begin() + nx + nu);
+  return z;
+}
+
+bool UrdfRobot::Dynamics(const double* x, const double* u, const double* w,
+                         double* xdot) const {
+  const std::vector<double> z = Stack(x, u, w);
+  const std::vector<Precise> zp(z.begin(), z.end());
+  std::vector<Precise> out(NumStates());
+  if (!Evaluate(zp.data(), out.data())) return false;
+  std::copy(out.begin(), out.end(), xdot);
+  return AllFinite(xdot, NumStates());
+}
+
+bool UrdfRobot::Jacobian(const double* x, const double* u, const double* w, double* xdot,
+                         double* jacobian) const {
+  const std::vector<double> z = Stack(x, u, w);
+  const int nz = static_cast<int>(z.size()), nx = NumStates();
+  const auto f = [this](const auto* zz, auto* out) { return Evaluate(zz, out); };
+  return ChunkedJacobian<kLanes, Precise>(f, nz, nx, z.data(), xdot, jacobian) &&
+         AllFinite(xdot, nx) && AllFinite(jacobian, nx * nz);
+}
+
+bool UrdfRobot::Hessian(const double* x, const double* u, const double* w, double* xdot,
+                        double* jacobian, double* hessian) const {
+  const std::vector<double> z = Stack(x, u, w);
+  const int nz = static_cast<int>(z.size()), nx = NumStates();
+  const auto f = [this](const auto* zz, auto* out) { return Evaluate(zz, out); };
+  return ChunkedHessian<kLanes>(f, nz, nx, z.data(), xdot, jacobian, hessian) &&
+         AllFinite(xdot, nx) && AllFinite(jacobian, nx * nz) &&
+         AllFinite(hessian, nx * nz * nz);
+}
+
+}  // namespace urdf
+}  // namespace dirtrel

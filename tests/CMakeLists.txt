@@ -66,3 +66,5 @@ set_tests_properties(docs_links PROPERTIES LABELS docs)
 
 # The URDF robot's chain library (robots/urdf/).
 target_link_libraries(rigid_body_dynamics_test PRIVATE dirtrel_urdf)
+target_link_libraries(urdf_robot_test PRIVATE dirtrel_urdf)
+add_dependencies(urdf_plugin_test dirtrel_robot_urdf)

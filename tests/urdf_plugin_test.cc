@@ -1,0 +1,135 @@
+// The urdf plugin through the loader and problem files: the bare plugin is the built-in two-link
+// arm; a configuration (model file and options) reaches the plugin's configured factory; a
+// plugin without one refuses a configuration by name; the plugin's own errors come back as
+// PluginErrors; `robot: {plugin, file, ...}` parses, with relative files resolved against the
+// problem file's directory; data/problems/two_link_swing.yaml prepares; the configured iiwa
+// passes the derivative check every plugin passes.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <tuple>
+
+#include "plugins/loader.h"
+#include "plugins/plugin_check.h"
+#include "solver/io/problem_file.h"
+#include "solver/prepare_problem.h"
+
+namespace dirtrel {
+namespace {
+
+const std::string kPluginDir = DIRTREL_PLUGIN_DIR;
+const std::string kUrdfPlugin = kPluginDir + "/dirtrel_robot_urdf.so";
+const std::string kRobots = std::string(DIRTREL_SOURCE_DIR) + "/data/robots/";
+
+std::string PluginErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  return "(no PluginError)";
+}
+
+RobotConfiguration Configuration(const std::string& file, const std::string& frame) {
+  RobotConfiguration c;
+  c.model_file = kRobots + file;
+  c.options["disturbance_frame"] = frame;
+  return c;
+}
+
+TEST(UrdfPluginTest, TheBarePluginIsTheBuiltInTwoLinkArm) {
+  const auto robot = LoadRobotFromFile(kUrdfPlugin);
+  EXPECT_EQ(robot->Name(), "urdf");
+  EXPECT_EQ(robot->NumStates(), 4);
+  EXPECT_EQ(robot->NumInputs(), 2);
+  EXPECT_EQ(robot->DisturbanceNames(),
+            (std::vector<std::string>{"tip_force_x", "tip_force_y", "tip_force_z"}));
+}
+
+TEST(UrdfPluginTest, AConfigurationReachesTheConfiguredFactory) {
+  const auto iiwa = LoadRobotFromFile(kUrdfPlugin, Configuration("iiwa14.urdf", "weight_link"));
+  EXPECT_EQ(iiwa->NumStates(), 14);
+  EXPECT_EQ(iiwa->InputNames()[6], "iiwa_joint_7_torque");
+  const auto by_name =
+      LoadRobot("urdf", {kPluginDir}, Configuration("pendulum.urdf", "bob"));
+  EXPECT_EQ(by_name->NumStates(), 2);
+}
+
+TEST(UrdfPluginTest, APluginWithoutConfiguredFactoryRefusesAConfiguration) {
+  const std::string message = PluginErrorOf([] {
+    LoadRobotFromFile(kPluginDir + "/dirtrel_robot_pendulum.so",
+                      Configuration("pendulum.urdf", "bob"));
+  });
+  EXPECT_NE(message.find("dirtrel_robot_pendulum.so' takes no model file or options (it does "
+                         "not export 'dirtrel_create_configured_robot_v1')"),
+            std::string::npos)
+      << message;
+  // Without a configuration it loads as before.
+  EXPECT_EQ(LoadRobotFromFile(kPluginDir + "/dirtrel_robot_pendulum.so")->Name(), "pendulum");
+}
+
+TEST(UrdfPluginTest, ThePluginsOwnErrorsBecomePluginErrors) {
+  std::string message = PluginErrorOf(
+      [] { LoadRobotFromFile(kUrdfPlugin, Configuration("two_link.urdf", "hand")); });
+  EXPECT_NE(message.find("dirtrel_robot_urdf.so': "), std::string::npos) << message;
+  EXPECT_NE(message.find("no link named 'hand'. The links of this URDF are: base, upper_arm, "
+                         "forearm, tip"),
+            std::string::npos)
+      << message;
+  message = PluginErrorOf(
+      [] { LoadRobotFromFile(kUrdfPlugin, Configuration("no_such_arm.urdf", "tip")); });
+  EXPECT_NE(message.find("no_such_arm.urdf' cannot be read"), std::string::npos) << message;
+}
+
+TEST(UrdfPluginTest, RobotMapInAProblemFile) {
+  const std::string rest =
+      "knots: 5\ntime: {fixed: 1}\nx0: [0, 0]\ngoal: [0, 0]\n"
+      "lqr: {Q: {diag: [1, 1]}, R: [[1]], QN: {diag: [1, 1]}}\n";
+  ProblemFile f = ParseProblemYaml(
+      "robot: {plugin: urdf, file: ../robots/arm.urdf, disturbance_frame: tip}\n" + rest,
+      "data/problems/p.yaml");
+  EXPECT_EQ(f.problem.robot, "urdf");
+  EXPECT_EQ(f.problem.robot_configuration.model_file, "data/robots/arm.urdf");
+  EXPECT_EQ(f.problem.robot_configuration.options.at("disturbance_frame"), "tip");
+  f = ParseProblemYaml("robot: {plugin: urdf, file: /abs/arm.urdf}\n" + rest, "p.yaml");
+  EXPECT_EQ(f.problem.robot_configuration.model_file, "/abs/arm.urdf");
+  f = ParseProblemYaml("robot: pendulum\n" + rest, "p.yaml");
+  EXPECT_TRUE(f.problem.robot_configuration.empty());
+  try {
+    ParseProblemYaml("robot: {file: arm.urdf}\n" + rest, "p.yaml");
+    ADD_FAILURE() << "no error without plugin:";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("the 'robot' map needs 'plugin'"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(UrdfPluginTest, TheTwoLinkSwingProblemPrepares) {
+  const PreparedProblem p = PrepareProblem(
+      LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/two_link_swing.yaml"),
+      {kPluginDir});
+  EXPECT_EQ(p.robot->Name(), "urdf");
+  EXPECT_EQ(p.robot->NumStates(), 4);
+  EXPECT_EQ(p.robot->DisturbanceNames()[0], "tip_force_x");
+}
+
+// The check of tests/plugin_derivatives_test.cc on the configured robots (the bare plugin is
+// checked there with the others). Fewer samples for the iiwa: its Hessian has 14 * 24 * 24
+// entries, each checked by central differences.
+TEST(UrdfPluginTest, ConfiguredRobotsPassTheDerivativeCheck) {
+  for (const auto& [file, frame, samples] :
+       {std::tuple<std::string, std::string, int>{"pendulum.urdf", "bob", 25},
+        {"iiwa14.urdf", "weight_link", 5}}) {
+    SCOPED_TRACE(file);
+    const auto robot = LoadRobotFromFile(kUrdfPlugin, Configuration(file, frame));
+    const testing::PluginCheckReport report =
+        testing::CheckPluginDerivatives(*robot, samples, 20240611);
+    EXPECT_TRUE(report.ok()) << report.Summary();
+    std::printf("%s: Jacobian error %.2e, Hessian error %.2e\n", file.c_str(),
+                report.max_jacobian_error, report.max_hessian_error);
+  }
+}
+
+}  // namespace
+}  // namespace dirtrel

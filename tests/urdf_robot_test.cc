@@ -1,0 +1,393 @@
+// The urdf robot (robots/urdf/) on the URDFs in data/robots/: the one-link URDF is the
+// closed-form pendulum; the two-link URDF is the acrobot plugin's equations (robots/acrobot,
+// compiled into this test); the iiwa's gravity torques equal a sum over its links through a
+// forward kinematics written here from the joint table (Eigen, not the chain code); its mass
+// matrix is symmetric positive definite; energy is conserved without damping and input;
+// payload_mass and the disturbance force enter as they should; bad input gives clear errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "robots/urdf/rigid_body_dynamics.h"
+#include "robots/urdf/urdf_chain_parser.h"
+#include "robots/urdf/urdf_robot.h"
+
+// The acrobot plugin's model struct, to compare against its very equations.
+#include "robots/acrobot/acrobot.cc"
+
+namespace dirtrel {
+namespace urdf {
+namespace {
+
+const std::string kRobots = std::string(DIRTREL_SOURCE_DIR) + "/data/robots/";
+
+std::unique_ptr<UrdfRobot> Load(const std::string& file, const std::string& frame,
+                                const std::string& payload = "") {
+  RobotConfiguration c;
+  c.model_file = kRobots + file;
+  c.options["disturbance_frame"] = frame;
+  if (!payload.empty()) c.options["payload_link"] = payload;
+  return UrdfRobot::Create(c);
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UrdfError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// ---- the one-link URDF is the pendulum: m l^2 thetadd = u - m g l sin(theta) - b thetadot ----
+TEST(UrdfRobotTest, OneLinkUrdfIsTheClosedFormPendulum) {
+  auto robot = Load("pendulum.urdf", "bob");
+  ASSERT_EQ(robot->NumStates(), 2);
+  ASSERT_EQ(robot->NumInputs(), 1);
+  EXPECT_EQ(robot->StateNames(), (std::vector<std::string>{"pivot", "pivot_dot"}));
+  const double lc = 0.5, b = 0.1, g = 9.81;
+  for (double m : {1.0, 1.7}) {  // payload_mass is the pendulum's mass (the bob)
+    std::string error;
+    ASSERT_TRUE(robot->SetParameter("payload_mass", m, &error)) << error;
+    for (double theta : {0.0, 0.4, -2.0, 3.0}) {
+      for (double u : {0.0, -1.5}) {
+        const double x[2] = {theta, 0.7}, w[3] = {0, 0, 0};
+        double xdot[2];
+        ASSERT_TRUE(robot->Dynamics(x, &u, w, xdot));
+        const double expected = (u - m * g * lc * std::sin(theta) - b * x[1]) / (m * lc * lc);
+        EXPECT_DOUBLE_EQ(xdot[0], 0.7);
+        // Rounding of a few products of O(10) numbers.
+        EXPECT_NEAR(xdot[1], expected, 1e-12 * std::max(1.0, std::abs(expected)));
+      }
+    }
+  }
+}
+
+// A horizontal force w_x at the bob, hanging straight down: its torque about +y is
+// (r x w)_y = r_z w_x - r_x w_z = -lc w_x, so thetadd = -lc w_x / (m lc^2).
+TEST(UrdfRobotTest, DisturbanceForceEntersThroughTheFrameJacobian) {
+  auto robot = Load("pendulum.urdf", "bob");
+  const double x[2] = {0.0, 0.0}, u = 0.0, w[3] = {2.0, 5.0, 0.0};
+  double xdot[2];
+  ASSERT_TRUE(robot->Dynamics(x, &u, w, xdot));
+  EXPECT_NEAR(xdot[1], -0.5 * 2.0 / (1.0 * 0.25), 1e-12);  // w_y is along the axis: no torque
+}
+
+// ---- the two-link URDF against the acrobot plugin (its H, C, G, damping; elbow actuated) ----
+TEST(UrdfRobotTest, TwoLinkUrdfMatchesTheAcrobotEquations) {
+  auto robot = Load("two_link.urdf", "tip");
+  ASSERT_EQ(robot->NumStates(), 4);
+  const acrobot::Acrobot acrobot;  // default parameters = the URDF's (see two_link.urdf)
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3.0, 3.0), torque(-5, 5);
+  double worst = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const double x[4] = {angle(rng), angle(rng), rate(rng), rate(rng)};
+    const double elbow = torque(rng), no_w = 0.0, w[3] = {0, 0, 0};
+    const double u[2] = {0.0, elbow};
+    double expected[4], xdot[4];
+    ASSERT_TRUE(acrobot.Dynamics<double>(x, &elbow, &no_w, expected));
+    ASSERT_TRUE(robot->Dynamics(x, u, w, xdot));
+    for (int i = 0; i < 4; ++i) {
+      worst = std::max(worst, std::abs(xdot[i] - expected[i]) / std::max(1.0, std::abs(expected[i])));
+    }
+  }
+  // Two different roundings of the same rational functions of sin/cos; det H >= 0.2 here, so
+  // the division does not amplify rounding beyond 1e-13.
+  EXPECT_LT(worst, 1e-12);
+  std::printf("two-link URDF vs acrobot: worst relative difference %.2e\n", worst);
+}
+
+// ---- the iiwa, through an independent forward kinematics of its joint table ----
+struct TableJoint {
+  Eigen::Vector3d xyz, rpy;
+};
+// Joints 1..7 (origin in the parent link), then the flange and the payload.
+const TableJoint kIiwaJoints[7] = {
+    {{0, 0, 0.1575}, {0, 0, 0}},           {{0, 0, 0.2025}, {M_PI / 2, 0, M_PI}},
+    {{0, 0.2045, 0}, {M_PI / 2, 0, M_PI}}, {{0, 0, 0.2155}, {M_PI / 2, 0, 0}},
+    {{0, 0.1845, 0}, {-M_PI / 2, M_PI, 0}}, {{0, 0, 0.2155}, {M_PI / 2, 0, 0}},
+    {{0, 0.081, 0}, {-M_PI / 2, M_PI, 0}}};
+const double kIiwaMass[7] = {5.76, 6.35, 3.5, 3.5, 3.5, 1.8, 1.2};  // links 1..7, kg
+const Eigen::Vector3d kIiwaCom[7] = {{0, -0.03, 0.12},   {0.0003, 0.059, 0.042}, {0, 0.03, 0.13},
+                                     {0, 0.067, 0.034},  {0.0001, 0.021, 0.076}, {0, 0.0006, 0.0004},
+                                     {0, 0, 0.02}};
+
+Eigen::Isometry3d Origin(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(xyz);
+  t.rotate(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
+  return t;
+}
+
+// g_j(q) = dV/dq_j = -sum_{k >= j} m_k gravity . (z_j x (c_k - o_j)), the payload (at the
+// flange + 0.011 m along the flange's z, which the rpy (pi, pi, pi) leaves pointing along link
+// 7's z) included with link 7.
+Eigen::VectorXd HandGravityTorque(const Eigen::VectorXd& q, double payload_mass) {
+  const Eigen::Vector3d gravity(0, 0, -9.81);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3d> origin(7), axis(7), com(8);
+  std::vector<double> mass(kIiwaMass, kIiwaMass + 7);
+  for (int k = 0; k < 7; ++k) {
+    t = t * Origin(kIiwaJoints[k].xyz, kIiwaJoints[k].rpy);
+    origin[k] = t.translation();
+    axis[k] = t.linear().col(2);
+    t = t * Eigen::AngleAxisd(q[k], Eigen::Vector3d::UnitZ());
+    com[k] = t * kIiwaCom[k];
+  }
+  com[7] = t * (Origin({0, 0, 0.045}, {M_PI, M_PI, M_PI}) * Eigen::Vector3d(0, 0, 0.011));
+  mass.push_back(payload_mass);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+  for (int j = 0; j < 7; ++j) {
+    for (int k = j; k < 8; ++k) {
+      tau[j] -= mass[k] * gravity.dot(axis[j].cross(com[k] - origin[j]));
+    }
+  }
+  return tau;
+}
+
+Eigen::VectorXd ChainGravityTorque(const ChainModel& chain, const Eigen::VectorXd& q) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(7);
+  Eigen::VectorXd tau(7);
+  InverseDynamics(chain, ForwardKinematics(chain, q.data()), zero.data(), zero.data(),
+                  chain.gravity, tau.data());
+  return tau;
+}
+
+const Eigen::VectorXd& PaperStart() {  // the paper's initial pose of the arm example
+  static const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0, -0.683, 0, 1.77, 0, 0.88, -1.57)
+                                       .finished();
+  return q;
+}
+
+TEST(UrdfRobotTest, IiwaGravityTorqueEqualsASumOverItsLinks) {
+  const ChainModel chain = ParseUrdfFile(kRobots + "iiwa14.urdf");
+  ASSERT_EQ(chain.NumJoints(), 7);
+  double total = 0.0;
+  for (const Frame& f : chain.frames) total += f.inertia.mass;
+  EXPECT_NEAR(total, 34.61, 1e-12);  // every link's mass, the fixed ones merged in
+  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(7)), PaperStart(),
+                                   Eigen::VectorXd((Eigen::VectorXd(7) << 0.3, 0.9, -1.1, -1.4,
+                                                    2.0, -0.5, 1.0).finished())}) {
+    const Eigen::VectorXd hand = HandGravityTorque(q, 4.0);
+    const Eigen::VectorXd chain_tau = ChainGravityTorque(chain, q);
+    // Torques up to ~100 N m from sums of ~30 products: rounding ~1e-13 relative. The table's
+    // pi is M_PI, the URDF's 3.14159265359 (error 2e-12) and 1.57079632679 (5e-12): lever arms
+    // under 1.3 m times 35 kg g move the torque by < 1e-8 N m; the tolerance is 1e-8.
+    EXPECT_LT((hand - chain_tau).cwiseAbs().maxCoeff(), 1e-8) << "q = " << q.transpose()
+                                                              << "\nhand  " << hand.transpose()
+                                                              << "\nchain " << chain_tau.transpose();
+    std::printf("iiwa g(q) at q = [");
+    for (int i = 0; i < 7; ++i) std::printf("%s%g", i ? ", " : "", q[i]);
+    std::printf("]: [");
+    for (int i = 0; i < 7; ++i) std::printf("%s%.6f", i ? ", " : "", chain_tau[i]);
+    std::printf("] N m\n");
+  }
+  // At q = 0 the arm points up: only the small horizontal offsets of the centres of mass give
+  // torque, and none about the joints that turn about the vertical (1, 3, 5, 7).
+  const Eigen::VectorXd up = ChainGravityTorque(chain, Eigen::VectorXd::Zero(7));
+  for (int j : {0, 2, 4, 6}) EXPECT_NEAR(up[j], 0.0, 1e-12);
+}
+
+// The plugin path at rest (qd = 0): u = g(q) from the hand sum holds the arm (qdd = 0); with
+// payload_mass = 6 kg, u = g(q; 6 kg) holds it; with 4 kg and the weight of 2 kg more as the
+// disturbance force at the payload, the same u holds it (J^T w at the right frame).
+TEST(UrdfRobotTest, IiwaHeldByItsGravityTorqueAndPayloadEqualsAForce) {
+  auto robot = Load("iiwa14.urdf", "weight_link");
+  const std::vector<ParameterInfo> parameters = robot->Parameters();
+  ASSERT_EQ(parameters[0].name, "payload_mass");
+  EXPECT_EQ(parameters[0].value, 4.0);
+  const Eigen::VectorXd q = PaperStart();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(14);
+  x.head(7) = q;
+  // |qdd| <= |M^-1| |torque error|: torque error < 1e-8 N m (previous test), the smallest
+  // eigenvalue of M at this q is above 1e-3 kg m^2 (checked below), so |qdd| < 1e-5.
+  const ChainModel& chain = robot->chain();
+  const std::vector<double> Mv = MassMatrix(chain, ForwardKinematics(chain, q.data()));
+  const Eigen::MatrixXd M = Eigen::Map<const Eigen::MatrixXd>(Mv.data(), 7, 7);
+  ASSERT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 1e-3);
+  Eigen::VectorXd xdot(14);
+  const double no_force[3] = {0, 0, 0};
+  Eigen::VectorXd u = HandGravityTorque(q, 4.0);
+  ASSERT_TRUE(robot->Dynamics(x.data(), u.data(), no_force, xdot.data()));
+  EXPECT_LT(xdot.tail(7).cwiseAbs().maxCoeff(), 1e-5);
+
+  u = HandGravityTorque(q, 6.0);
+  std::string error;
+  ASSERT_TRUE(robot->SetParameter("payload_mass", 6.0, &error)) << error;
+  ASSERT_TRUE(robot->Dynamics(x.data(), u.data(), no_force, xdot.data()));
+  EXPECT_LT(xdot.tail(7).cwiseAbs().maxCoeff(), 1e-5);
+  ASSERT_TRUE(robot->SetParameter("payload_mass", 4.0, &error));
+  const double weight_of_2kg[3] = {0, 0, -2.0 * 9.81};
+  ASSERT_TRUE(robot->Dynamics(x.data(), u.data(), weight_of_2kg, xdot.data()));
+  EXPECT_LT(xdot.tail(7).cwiseAbs().maxCoeff(), 1e-5);
+  // ...and the check can fail: without the force the arm is not held.
+  ASSERT_TRUE(robot->Dynamics(x.data(), u.data(), no_force, xdot.data()));
+  EXPECT_GT(xdot.tail(7).cwiseAbs().maxCoeff(), 1e-2);
+}
+
+TEST(UrdfRobotTest, IiwaMassMatrixIsSymmetricPositiveDefinite) {
+  const ChainModel chain = ParseUrdfFile(kRobots + "iiwa14.urdf");
+  std::mt19937 rng(19);
+  double smallest = 1e9;
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) q[i] = std::uniform_real_distribution<double>(-2.9, 2.9)(rng);
+    const std::vector<double> Mv = MassMatrix(chain, ForwardKinematics(chain, q.data()));
+    const Eigen::MatrixXd M = Eigen::Map<const Eigen::MatrixXd>(Mv.data(), 7, 7);
+    EXPECT_EQ((M - M.transpose()).cwiseAbs().maxCoeff(), 0.0);  // written symmetric
+    smallest = std::min(smallest,
+                        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff());
+  }
+  // Link 7's own inertia about its axis is 3e-4 kg m^2 plus the payload's 0.027: the smallest
+  // eigenvalue cannot be far below that.
+  EXPECT_GT(smallest, 1e-4);
+  std::printf("iiwa: smallest eigenvalue of M over 100 random q: %.4g kg m^2\n", smallest);
+}
+
+// RK4 without damping and input: E = 1/2 qd' M qd + V stays constant up to the integrator's
+// error, which is O(h^4) over a fixed time. From the paper's start pose with all rates 0.5
+// rad/s, for 1 s: halving h must divide the drift by about 2^4 = 16 (accepted: 10 to 25), which
+// shows it is RK4's truncation error and not a non-conservative model (measured: 7.3e-5 J and
+// 4.5e-6 J, ratio 16.3, of 128 J). The drift at h = 0.5 ms, 3.5e-8 relative, is bounded by
+// 2e-7 relative (a margin of 6 for other compilers' rounding of the fast wrist motion).
+TEST(UrdfRobotTest, IiwaEnergyIsConservedWithoutDampingAndInput) {
+  ChainModel chain = ParseUrdfFile(kRobots + "iiwa14.urdf");
+  for (ChainJoint& j : chain.joints) j.damping = 0.0;
+  const int n = 7;
+  auto energy = [&](const Eigen::VectorXd& x) {
+    const ChainPose<double> pose = ForwardKinematics(chain, x.data());
+    const std::vector<double> Mv = MassMatrix(chain, pose);
+    const Eigen::MatrixXd M = Eigen::Map<const Eigen::MatrixXd>(Mv.data(), n, n);
+    return 0.5 * x.tail(n).dot(M * x.tail(n)) + PotentialEnergy(chain, pose);
+  };
+  auto rate = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd xdot(2 * n);
+    const std::vector<double> tau(n, 0.0);
+    xdot.head(n) = x.tail(n);
+    EXPECT_TRUE(ForwardDynamics(chain, ForwardKinematics(chain, x.data()), x.data() + n,
+                                tau.data(), xdot.data() + n));
+    return xdot;
+  };
+  Eigen::VectorXd x0(2 * n);
+  x0 << PaperStart(), Eigen::VectorXd::Constant(n, 0.5);
+  const double e0 = energy(x0);
+  auto drift = [&](double h) {
+    Eigen::VectorXd x = x0;
+    double worst = 0.0;
+    for (int k = 0; k < static_cast<int>(std::round(1.0 / h)); ++k) {
+      const Eigen::VectorXd k1 = rate(x), k2 = rate(x + 0.5 * h * k1);
+      const Eigen::VectorXd k3 = rate(x + 0.5 * h * k2), k4 = rate(x + h * k3);
+      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      worst = std::max(worst, std::abs(energy(x) - e0));
+    }
+    return worst;
+  };
+  const double coarse = drift(1e-3), fine = drift(5e-4);
+  std::printf("iiwa energy %.3f J, drift over 1 s: %.3g J (h = 1 ms), %.3g J (h = 0.5 ms), "
+              "ratio %.1f\n", e0, coarse, fine, coarse / fine);
+  EXPECT_GT(coarse / fine, 10.0);
+  EXPECT_LT(coarse / fine, 25.0);
+  EXPECT_LT(fine, 2e-7 * e0);
+}
+
+// ---- clear errors ----
+const char* kTwoRevolute = R"(<robot name="t">
+  <link name="a"/>
+  <joint name="j1" type="%s"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="b"><inertial><mass value="1"/><origin xyz="1 0 0"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  %s
+</robot>)";
+
+std::string Urdf(const std::string& type, const std::string& extra = "") {
+  char buffer[4096];
+  std::snprintf(buffer, sizeof buffer, kTwoRevolute, type.c_str(), extra.c_str());
+  return buffer;
+}
+
+TEST(UrdfRobotTest, ContinuousIsRevoluteAndPrismaticIsAccepted) {
+  EXPECT_EQ(ParseUrdfString(Urdf("continuous"), "t.urdf").joints[0].type, JointType::kRevolute);
+  EXPECT_EQ(ParseUrdfString(Urdf("prismatic"), "t.urdf").joints[0].type, JointType::kPrismatic);
+}
+
+TEST(UrdfRobotTest, UnsupportedJointsAreRefusedByName) {
+  for (const char* type : {"floating", "planar"}) {
+    const std::string message = ErrorOf([&] { ParseUrdfString(Urdf(type), "t.urdf"); });
+    EXPECT_NE(message.find("t.urdf: joint 'j1' is " + std::string(type)), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("only revolute, continuous, prismatic and fixed"), std::string::npos);
+  }
+}
+
+TEST(UrdfRobotTest, ABranchingTreeIsNotASerialChain) {
+  const std::string branch = R"(<joint name="j2" type="revolute"><parent link="a"/>
+    <child link="c"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+    </joint><link name="c"><inertial><mass value="1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)";
+  const std::string message = ErrorOf([&] { ParseUrdfString(Urdf("revolute", branch), "t"); });
+  EXPECT_NE(message.find("do not form a serial chain: joints 'j1' and 'j2' both move relative "
+                         "to link 'a'"),
+            std::string::npos)
+      << message;
+}
+
+TEST(UrdfRobotTest, MissingFileInvalidXmlAndMasslessLinksAreClearErrors) {
+  std::string message = ErrorOf([] { ParseUrdfFile("/nonexistent/arm.urdf"); });
+  EXPECT_NE(message.find("URDF file '/nonexistent/arm.urdf' cannot be read"), std::string::npos)
+      << message;
+  message = ErrorOf([] { ParseUrdfString("<robot name='x'><link name='a'>", "bad.urdf"); });
+  EXPECT_NE(message.find("bad.urdf: not a valid URDF (liburdfdom: "), std::string::npos)
+      << message;
+  const std::string massless = R"(<robot name="t"><link name="a"/>
+    <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>
+    <link name="b"/></robot>)";
+  message = ErrorOf([&] { ParseUrdfString(massless, "m.urdf"); });
+  EXPECT_NE(message.find("m.urdf: the mass matrix is singular (no inertia beyond joint(s) j1)"),
+            std::string::npos)
+      << message;
+}
+
+TEST(UrdfRobotTest, UnknownFrameOptionOrParameterIsAClearError) {
+  std::string message = ErrorOf([] { Load("two_link.urdf", "hand"); });
+  EXPECT_NE(message.find("robot option disturbance_frame: no link named 'hand'. The links of "
+                         "this URDF are: base, upper_arm, forearm, tip"),
+            std::string::npos)
+      << message;
+  message = ErrorOf([] {
+    RobotConfiguration c;
+    c.model_file = kRobots + "two_link.urdf";
+    c.options = {{"disturbance_frame", "tip"}, {"disturbance_link", "tip"}};
+    UrdfRobot::Create(c);
+  });
+  EXPECT_NE(message.find("has no option 'disturbance_link'; its options are disturbance_frame "
+                         "and payload_link"),
+            std::string::npos)
+      << message;
+  message = ErrorOf([] {
+    RobotConfiguration c;
+    c.model_file = kRobots + "two_link.urdf";
+    UrdfRobot::Create(c);
+  });
+  EXPECT_NE(message.find("needs the option disturbance_frame"), std::string::npos) << message;
+  auto robot = Load("two_link.urdf", "tip");
+  std::string error;
+  EXPECT_FALSE(robot->SetParameter("payload_mass", -1.0, &error));
+  EXPECT_NE(error.find("must be non-negative"), std::string::npos) << error;
+  EXPECT_FALSE(robot->SetParameter("mass", 1.0, &error));
+  EXPECT_NE(error.find("it has: payload_mass g"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace urdf
+}  // namespace dirtrel

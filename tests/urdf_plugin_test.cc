@@ -2,8 +2,8 @@
 // arm; a configuration (model file and options) reaches the plugin's configured factory; a
 // plugin without one refuses a configuration by name; the plugin's own errors come back as
 // PluginErrors; `robot: {plugin, file, ...}` parses, with relative files resolved against the
-// problem file's directory; data/problems/two_link_swing.yaml prepares; the configured iiwa
-// passes the derivative check every plugin passes.
+// problem file's directory; data/problems/two_link_swing.yaml prepares and DIRTRAN solves it;
+// the configured iiwa passes the derivative check every plugin passes.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -14,6 +14,7 @@
 #include "plugins/plugin_check.h"
 #include "solver/io/problem_file.h"
 #include "solver/prepare_problem.h"
+#include "solver/solve.h"
 
 namespace dirtrel {
 namespace {
@@ -112,6 +113,20 @@ TEST(UrdfPluginTest, TheTwoLinkSwingProblemPrepares) {
   EXPECT_EQ(p.robot->Name(), "urdf");
   EXPECT_EQ(p.robot->NumStates(), 4);
   EXPECT_EQ(p.robot->DisturbanceNames()[0], "tip_force_x");
+}
+
+// DIRTRAN solves the shipped problem: the swing-up in T = 0.950 s (measured 0.950336 s with
+// midpoint, 0.946 s with rk4, so not an artefact of the integrator) at the torque limits. The
+// tolerance 0.01 s allows another build's rounding to stop elsewhere in the same basin; a
+// different local minimum (1.50 s from other time bounds) would fail it.
+TEST(UrdfPluginTest, DirtranSolvesTheTwoLinkSwing) {
+  PreparedProblem p = PrepareProblem(
+      LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/two_link_swing.yaml"),
+      {kPluginDir});
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_NEAR(s.h * (p.problem.knots - 1), 0.950, 0.01);
+  EXPECT_LT(s.max_defect, 1e-6);
 }
 
 // The check of tests/plugin_derivatives_test.cc on the configured robots (the bare plugin is

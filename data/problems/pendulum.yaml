@@ -10,6 +10,9 @@
 # gives it no spread).
 
 robot: pendulum                # plugin dirtrel_robot_pendulum.so (robots/pendulum/)
+# A plugin that reads a model file takes a map: the plugin's name, the file (relative to this
+# file's directory) and its options as strings, e.g. (two_link_swing.yaml)
+#   robot: {plugin: urdf, file: ../robots/two_link.urdf, disturbance_frame: tip}
 
 # Robot parameters, applied in this order, overriding the plugin's defaults (here they restate
 # them, so that the file alone says what was solved).

@@ -32,3 +32,6 @@ initial_guess:
   duration: 1.75                      # s, the middle of the time bounds
 solver:
   threads: 2
+simulation:                           # dirtrel_simulate's verdict: the final state near the goal
+  goal_tolerance: [0.1, 0.1, 1.0, 1.0]  # rad, rad, rad/s, rad/s
+  angle_states: [0, 1]                # compared modulo 2 pi

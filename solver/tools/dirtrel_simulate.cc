@@ -61,7 +61,8 @@ DEFINE_string(solution, "",
               "and DIRTREL) under identical conditions. Required.");
 DEFINE_string(labels, "", "Names of the solutions in outputs, comma-separated (default: method).");
 DEFINE_string(problem, "",
-              "Problem file: the actuator limits U (constraints.input_bounds) and the goal.");
+              "Problem file: the actuator limits U (constraints.input_bounds), the goal, and "
+              "the robot's model file and options (robot: {plugin: urdf, file: ...}).");
 DEFINE_string(u_lower, "", "Input lower bounds, comma-separated (overrides --problem; -inf ok).");
 DEFINE_string(u_upper, "", "Input upper bounds, comma-separated (overrides --problem; inf ok).");
 DEFINE_string(goal, "",
@@ -279,8 +280,10 @@ std::string FileName(const std::string& stem, const std::string& ext, const Case
 
 void Warn(const std::string& message) { std::fprintf(stderr, "warning: %s\n", message.c_str()); }
 
+// `configuration`: the problem file's model file and robot options (empty without --problem).
 std::vector<Case> LoadCases(const Settings& settings, const Eigen::VectorXd& problem_goal,
-                            const std::string& problem_robot) {
+                            const std::string& problem_robot,
+                            const dirtrel::RobotConfiguration& configuration) {
   const std::vector<std::string> paths = SplitList(FLAGS_solution);
   const std::vector<std::string> labels = SplitList(FLAGS_labels);
   if (!labels.empty() && labels.size() != paths.size()) {
@@ -308,8 +311,9 @@ std::vector<Case> LoadCases(const Settings& settings, const Eigen::VectorXd& pro
                        " is for robot '" + problem_robot + "'");
     }
     c.plant = FLAGS_robot_path.empty()
-                  ? dirtrel::LoadRobot(c.plan.robot, dirtrel::RobotSearchPath(FLAGS_plugin_dir))
-                  : dirtrel::LoadRobotFromFile(FLAGS_robot_path);
+                  ? dirtrel::LoadRobot(c.plan.robot, dirtrel::RobotSearchPath(FLAGS_plugin_dir),
+                                       configuration)
+                  : dirtrel::LoadRobotFromFile(FLAGS_robot_path, configuration);
     if (c.plant->Name() != c.plan.robot) {
       throw InputError(c.path + ": solved for robot '" + c.plan.robot + "' but --robot_path=" +
                        FLAGS_robot_path + " is robot '" + c.plant->Name() + "'");
@@ -655,6 +659,7 @@ int Run() {
 
   Eigen::VectorXd problem_goal;
   std::string problem_robot;
+  dirtrel::RobotConfiguration robot_configuration;
   if (!FLAGS_problem.empty()) {
     const dirtrel::ProblemFile file = dirtrel::LoadProblemFile(FLAGS_problem);
     settings.u_lower = file.problem.input_bounds.lower;
@@ -662,6 +667,7 @@ int Run() {
     settings.bounds_source = FLAGS_problem;
     problem_goal = file.problem.goal;
     problem_robot = file.problem.robot;
+    robot_configuration = file.problem.robot_configuration;
     settings.check_path = true;
     settings.path = dirtrel::PathConstraintsOf(file.problem);
     settings.simulation = file.problem.simulation;
@@ -670,7 +676,7 @@ int Run() {
   if (!FLAGS_u_upper.empty()) settings.u_upper = ParseVector(FLAGS_u_upper, "--u_upper");
   if (!FLAGS_u_lower.empty() || !FLAGS_u_upper.empty()) settings.bounds_source = "flags";
 
-  std::vector<Case> cases = LoadCases(settings, problem_goal, problem_robot);
+  std::vector<Case> cases = LoadCases(settings, problem_goal, problem_robot, robot_configuration);
   for (const Case& c : cases) {
     for (const std::string* name : {&sweep.parameter, &samples.parameter}) {  // both const
       if (!name->empty() && !dirtrel::HasParameter(*c.plant, *name)) {

@@ -132,9 +132,9 @@ std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path,
   if (configuration.empty()) {
     loaded->model = library->get_alias<CreateRobotFunction>(kCreateRobotSymbol)();
   } else if (!library->has(kCreateConfiguredRobotSymbol)) {
-    throw PluginError("robot plugin '" + path + "' takes no model file or options (it does not "
-                      "export '" + kCreateConfiguredRobotSymbol + "'). Write robot: <name> "
-                      "without file: or other keys.");
+    throw PluginError("robot plugin '" + path + "' takes no model file or options (it does " +
+                      "not export '" + kCreateConfiguredRobotSymbol + "'). Write robot: " +
+                      "<name> without file: or other keys.");
   } else {
     std::string error;
     loaded->model = library->get_alias<CreateConfiguredRobotFunction>(

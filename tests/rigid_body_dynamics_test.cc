@@ -4,17 +4,17 @@
 // inverse dynamics; energy is conserved without damping and input under RK4, and is not when a
 // plausible mistake (the velocity-product terms dropped) is made; a one-body chain is the
 // closed-form pendulum; Jets through the algorithms match central differences.
+#include "robots/urdf/rigid_body_dynamics.h"
+
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include <Eigen/Dense>
-#include <ceres/jet.h>
-
 #include "robots/urdf/chain_model.h"
-#include "robots/urdf/rigid_body_dynamics.h"
 
 namespace dirtrel {
 namespace urdf {
@@ -84,14 +84,13 @@ TEST(RigidBodyDynamicsTest, MassMatrixIsSymmetricPositiveDefiniteAndMatchesNewto
     // Written symmetric entry by entry: exactly symmetric.
     EXPECT_EQ((M - M.transpose()).cwiseAbs().maxCoeff(), 0.0);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
-    EXPECT_GT(eig.eigenvalues().minCoeff(), 1e-6) << "M not positive definite at trial "
-                                                  << trial;
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 1e-6) << "M not positive definite at trial " << trial;
     // Column j of M = Newton-Euler with qd = 0, qdd = e_j and no gravity. Both are sums of
     // O(10) products of O(1) numbers: agreement to 1e-12 (relative to |M|) is rounding.
     Eigen::MatrixXd by_columns(5, 5);
     for (int j = 0; j < 5; ++j) {
-      by_columns.col(j) = Inverse(model, q, Eigen::VectorXd::Zero(5),
-                                  Eigen::VectorXd::Unit(5, j), Eigen::Vector3d::Zero());
+      by_columns.col(j) = Inverse(model, q, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Unit(5, j),
+                                  Eigen::Vector3d::Zero());
     }
     EXPECT_LT((M - by_columns).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
   }
@@ -105,8 +104,8 @@ TEST(RigidBodyDynamicsTest, ForwardDynamicsInvertsInverseDynamics) {
     const Eigen::VectorXd qdd = RandomVector(6, &rng, 5.0);
     const Eigen::VectorXd tau = Inverse(model, q, qd, qdd, model.gravity);
     Eigen::VectorXd back(6);
-    ASSERT_TRUE(ForwardDynamics(model, ForwardKinematics(model, q.data()), qd.data(),
-                                tau.data(), back.data()));
+    ASSERT_TRUE(ForwardDynamics(model, ForwardKinematics(model, q.data()), qd.data(), tau.data(),
+                                back.data()));
     // The Cholesky solve loses about cond(M) * eps; cond(M) of these chains is below 1e4, so
     // 1e-10 relative to |qdd| <= 5 leaves a margin of 100.
     EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-10 * 5.0) << "trial " << trial;

@@ -52,8 +52,7 @@ TEST(UrdfPluginTest, AConfigurationReachesTheConfiguredFactory) {
   const auto iiwa = LoadRobotFromFile(kUrdfPlugin, Configuration("iiwa14.urdf", "weight_link"));
   EXPECT_EQ(iiwa->NumStates(), 14);
   EXPECT_EQ(iiwa->InputNames()[6], "iiwa_joint_7_torque");
-  const auto by_name =
-      LoadRobot("urdf", {kPluginDir}, Configuration("pendulum.urdf", "bob"));
+  const auto by_name = LoadRobot("urdf", {kPluginDir}, Configuration("pendulum.urdf", "bob"));
   EXPECT_EQ(by_name->NumStates(), 2);
 }
 
@@ -71,8 +70,8 @@ TEST(UrdfPluginTest, APluginWithoutConfiguredFactoryRefusesAConfiguration) {
 }
 
 TEST(UrdfPluginTest, ThePluginsOwnErrorsBecomePluginErrors) {
-  std::string message = PluginErrorOf(
-      [] { LoadRobotFromFile(kUrdfPlugin, Configuration("two_link.urdf", "hand")); });
+  std::string message =
+      PluginErrorOf([] { LoadRobotFromFile(kUrdfPlugin, Configuration("two_link.urdf", "hand")); });
   EXPECT_NE(message.find("dirtrel_robot_urdf.so': "), std::string::npos) << message;
   EXPECT_NE(message.find("no link named 'hand'. The links of this URDF are: base, upper_arm, "
                          "forearm, tip"),
@@ -126,7 +125,7 @@ TEST(UrdfPluginTest, DirtranSolvesTheTwoLinkSwing) {
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
   ASSERT_TRUE(s.converged) << s.status;
   EXPECT_NEAR(s.h * (p.problem.knots - 1), 0.950, 0.01);
-  EXPECT_LT(s.max_defect, 1e-6);
+  EXPECT_LT(s.max_defect, 1e-6);  // the solver's default tolerance on constraint violation
 }
 
 // The check of tests/plugin_derivatives_test.cc on the configured robots (the bare plugin is

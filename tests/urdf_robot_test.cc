@@ -4,8 +4,11 @@
 // forward kinematics written here from the joint table (Eigen, not the chain code); its mass
 // matrix is symmetric positive definite; energy is conserved without damping and input;
 // payload_mass and the disturbance force enter as they should; bad input gives clear errors.
+#include "robots/urdf/urdf_robot.h"
+
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -13,11 +16,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "robots/urdf/rigid_body_dynamics.h"
 #include "robots/urdf/urdf_chain_parser.h"
-#include "robots/urdf/urdf_robot.h"
 
 // The acrobot plugin's model struct, to compare against its very equations.
 #include "robots/acrobot/acrobot.cc"
@@ -77,7 +77,8 @@ TEST(UrdfRobotTest, DisturbanceForceEntersThroughTheFrameJacobian) {
   const double x[2] = {0.0, 0.0}, u = 0.0, w[3] = {2.0, 5.0, 0.0};
   double xdot[2];
   ASSERT_TRUE(robot->Dynamics(x, &u, w, xdot));
-  EXPECT_NEAR(xdot[1], -0.5 * 2.0 / (1.0 * 0.25), 1e-12);  // w_y is along the axis: no torque
+  // w_y is along the axis: no torque. Exact up to the rounding of sin/cos(0) and two products.
+  EXPECT_NEAR(xdot[1], -0.5 * 2.0 / (1.0 * 0.25), 1e-12);
 }
 
 // ---- the two-link URDF against the acrobot plugin (its H, C, G, damping; elbow actuated) ----
@@ -96,7 +97,8 @@ TEST(UrdfRobotTest, TwoLinkUrdfMatchesTheAcrobotEquations) {
     ASSERT_TRUE(acrobot.Dynamics<double>(x, &elbow, &no_w, expected));
     ASSERT_TRUE(robot->Dynamics(x, u, w, xdot));
     for (int i = 0; i < 4; ++i) {
-      worst = std::max(worst, std::abs(xdot[i] - expected[i]) / std::max(1.0, std::abs(expected[i])));
+      worst =
+          std::max(worst, std::abs(xdot[i] - expected[i]) / std::max(1.0, std::abs(expected[i])));
     }
   }
   // Two different roundings of the same rational functions of sin/cos; det H >= 0.2 here, so
@@ -110,14 +112,16 @@ struct TableJoint {
   Eigen::Vector3d xyz, rpy;
 };
 // Joints 1..7 (origin in the parent link), then the flange and the payload.
-const TableJoint kIiwaJoints[7] = {
-    {{0, 0, 0.1575}, {0, 0, 0}},           {{0, 0, 0.2025}, {M_PI / 2, 0, M_PI}},
-    {{0, 0.2045, 0}, {M_PI / 2, 0, M_PI}}, {{0, 0, 0.2155}, {M_PI / 2, 0, 0}},
-    {{0, 0.1845, 0}, {-M_PI / 2, M_PI, 0}}, {{0, 0, 0.2155}, {M_PI / 2, 0, 0}},
-    {{0, 0.081, 0}, {-M_PI / 2, M_PI, 0}}};
+const TableJoint kIiwaJoints[7] = {{{0, 0, 0.1575}, {0, 0, 0}},
+                                   {{0, 0, 0.2025}, {M_PI / 2, 0, M_PI}},
+                                   {{0, 0.2045, 0}, {M_PI / 2, 0, M_PI}},
+                                   {{0, 0, 0.2155}, {M_PI / 2, 0, 0}},
+                                   {{0, 0.1845, 0}, {-M_PI / 2, M_PI, 0}},
+                                   {{0, 0, 0.2155}, {M_PI / 2, 0, 0}},
+                                   {{0, 0.081, 0}, {-M_PI / 2, M_PI, 0}}};
 const double kIiwaMass[7] = {5.76, 6.35, 3.5, 3.5, 3.5, 1.8, 1.2};  // links 1..7, kg
-const Eigen::Vector3d kIiwaCom[7] = {{0, -0.03, 0.12},   {0.0003, 0.059, 0.042}, {0, 0.03, 0.13},
-                                     {0, 0.067, 0.034},  {0.0001, 0.021, 0.076}, {0, 0.0006, 0.0004},
+const Eigen::Vector3d kIiwaCom[7] = {{0, -0.03, 0.12},  {0.0003, 0.059, 0.042}, {0, 0.03, 0.13},
+                                     {0, 0.067, 0.034}, {0.0001, 0.021, 0.076}, {0, 0.0006, 0.0004},
                                      {0, 0, 0.02}};
 
 Eigen::Isometry3d Origin(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
@@ -164,8 +168,8 @@ Eigen::VectorXd ChainGravityTorque(const ChainModel& chain, const Eigen::VectorX
 }
 
 const Eigen::VectorXd& PaperStart() {  // the paper's initial pose of the arm example
-  static const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0, -0.683, 0, 1.77, 0, 0.88, -1.57)
-                                       .finished();
+  static const Eigen::VectorXd q =
+      (Eigen::VectorXd(7) << 0, -0.683, 0, 1.77, 0, 0.88, -1.57).finished();
   return q;
 }
 
@@ -174,18 +178,19 @@ TEST(UrdfRobotTest, IiwaGravityTorqueEqualsASumOverItsLinks) {
   ASSERT_EQ(chain.NumJoints(), 7);
   double total = 0.0;
   for (const Frame& f : chain.frames) total += f.inertia.mass;
-  EXPECT_NEAR(total, 34.61, 1e-12);  // every link's mass, the fixed ones merged in
-  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(7)), PaperStart(),
-                                   Eigen::VectorXd((Eigen::VectorXd(7) << 0.3, 0.9, -1.1, -1.4,
-                                                    2.0, -0.5, 1.0).finished())}) {
+  // Every link's mass, the fixed ones merged in: a sum of ten decimals, rounding ~1e-14.
+  EXPECT_NEAR(total, 34.61, 1e-12);
+  for (const Eigen::VectorXd& q :
+       {Eigen::VectorXd(Eigen::VectorXd::Zero(7)), PaperStart(),
+        Eigen::VectorXd((Eigen::VectorXd(7) << 0.3, 0.9, -1.1, -1.4, 2.0, -0.5, 1.0).finished())}) {
     const Eigen::VectorXd hand = HandGravityTorque(q, 4.0);
     const Eigen::VectorXd chain_tau = ChainGravityTorque(chain, q);
     // Torques up to ~100 N m from sums of ~30 products: rounding ~1e-13 relative. The table's
     // pi is M_PI, the URDF's 3.14159265359 (error 2e-12) and 1.57079632679 (5e-12): lever arms
     // under 1.3 m times 35 kg g move the torque by < 1e-8 N m; the tolerance is 1e-8.
-    EXPECT_LT((hand - chain_tau).cwiseAbs().maxCoeff(), 1e-8) << "q = " << q.transpose()
-                                                              << "\nhand  " << hand.transpose()
-                                                              << "\nchain " << chain_tau.transpose();
+    EXPECT_LT((hand - chain_tau).cwiseAbs().maxCoeff(), 1e-8)
+        << "q = " << q.transpose() << "\nhand  " << hand.transpose() << "\nchain "
+        << chain_tau.transpose();
     std::printf("iiwa g(q) at q = [");
     for (int i = 0; i < 7; ++i) std::printf("%s%g", i ? ", " : "", q[i]);
     std::printf("]: [");
@@ -195,7 +200,10 @@ TEST(UrdfRobotTest, IiwaGravityTorqueEqualsASumOverItsLinks) {
   // At q = 0 the arm points up: only the small horizontal offsets of the centres of mass give
   // torque, and none about the joints that turn about the vertical (1, 3, 5, 7).
   const Eigen::VectorXd up = ChainGravityTorque(chain, Eigen::VectorXd::Zero(7));
-  for (int j : {0, 2, 4, 6}) EXPECT_NEAR(up[j], 0.0, 1e-12);
+  // Zero in exact arithmetic (gravity along the axis has no moment about it). The URDF's pi/2,
+  // 1.57079632679, can tilt an axis from the vertical by ~1e-11 rad; times at most 35 kg g at
+  // 1.3 m (450 N m) that is < 1e-8 N m.
+  for (int j : {0, 2, 4, 6}) EXPECT_NEAR(up[j], 0.0, 1e-8);
 }
 
 // The plugin path at rest (qd = 0): u = g(q) from the hand sum holds the arm (qdd = 0); with
@@ -232,6 +240,8 @@ TEST(UrdfRobotTest, IiwaHeldByItsGravityTorqueAndPayloadEqualsAForce) {
   EXPECT_LT(xdot.tail(7).cwiseAbs().maxCoeff(), 1e-5);
   // ...and the check can fail: without the force the arm is not held.
   ASSERT_TRUE(robot->Dynamics(x.data(), u.data(), no_force, xdot.data()));
+  // The missing 19.6 N at ~0.5 m is ~10 N m at the shoulder: qdd of order 1 rad/s^2, far above
+  // 1e-2 and 1e3 times the 1e-5 that passes above.
   EXPECT_GT(xdot.tail(7).cwiseAbs().maxCoeff(), 1e-2);
 }
 
@@ -274,8 +284,8 @@ TEST(UrdfRobotTest, IiwaEnergyIsConservedWithoutDampingAndInput) {
     Eigen::VectorXd xdot(2 * n);
     const std::vector<double> tau(n, 0.0);
     xdot.head(n) = x.tail(n);
-    EXPECT_TRUE(ForwardDynamics(chain, ForwardKinematics(chain, x.data()), x.data() + n,
-                                tau.data(), xdot.data() + n));
+    EXPECT_TRUE(ForwardDynamics(chain, ForwardKinematics(chain, x.data()), x.data() + n, tau.data(),
+                                xdot.data() + n));
     return xdot;
   };
   Eigen::VectorXd x0(2 * n);
@@ -293,8 +303,10 @@ TEST(UrdfRobotTest, IiwaEnergyIsConservedWithoutDampingAndInput) {
     return worst;
   };
   const double coarse = drift(1e-3), fine = drift(5e-4);
-  std::printf("iiwa energy %.3f J, drift over 1 s: %.3g J (h = 1 ms), %.3g J (h = 0.5 ms), "
-              "ratio %.1f\n", e0, coarse, fine, coarse / fine);
+  std::printf(
+      "iiwa energy %.3f J, drift over 1 s: %.3g J (h = 1 ms), %.3g J (h = 0.5 ms), "
+      "ratio %.1f\n",
+      e0, coarse, fine, coarse / fine);
   EXPECT_GT(coarse / fine, 10.0);
   EXPECT_LT(coarse / fine, 25.0);
   EXPECT_LT(fine, 2e-7 * e0);
@@ -347,8 +359,7 @@ TEST(UrdfRobotTest, MissingFileInvalidXmlAndMasslessLinksAreClearErrors) {
   EXPECT_NE(message.find("URDF file '/nonexistent/arm.urdf' cannot be read"), std::string::npos)
       << message;
   message = ErrorOf([] { ParseUrdfString("<robot name='x'><link name='a'>", "bad.urdf"); });
-  EXPECT_NE(message.find("bad.urdf: not a valid URDF (liburdfdom: "), std::string::npos)
-      << message;
+  EXPECT_NE(message.find("bad.urdf: not a valid URDF (liburdfdom: "), std::string::npos) << message;
   const std::string massless = R"(<robot name="t"><link name="a"/>
     <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>
     <link name="b"/></robot>)";

@@ -12,10 +12,9 @@
 #ifndef DIRTREL_ROBOTS_URDF_CHAIN_MODEL_H_
 #define DIRTREL_ROBOTS_URDF_CHAIN_MODEL_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace dirtrel {
 namespace urdf {
@@ -34,9 +33,9 @@ struct ChainJoint {
 
 // Mass properties of one rigid body (or of several merged ones).
 struct BodyInertia {
-  double mass = 0.0;                                         // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();             // centre of mass, body frame, m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();         // about the com, body axes, kg m^2
+  double mass = 0.0;                                  // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // centre of mass, body frame, m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the com, body axes, kg m^2
 
   // The sum of two bodies expressed in the same frame (parallel axis theorem).
   BodyInertia operator+(const BodyInertia& other) const;
@@ -49,9 +48,9 @@ struct BodyInertia {
 // of the inertias of its frames.
 struct Frame {
   std::string name;
-  int body = 0;                                                // 0 .. n
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();          // in the body frame, m
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();      // frame axes in body axes
+  int body = 0;                                            // 0 .. n
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // in the body frame, m
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // frame axes in body axes
   BodyInertia inertia;  // the link's own mass properties, in the body frame (part of the body's)
 };
 

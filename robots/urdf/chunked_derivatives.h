@@ -16,10 +16,10 @@
 #ifndef DIRTREL_ROBOTS_URDF_CHUNKED_DERIVATIVES_H_
 #define DIRTREL_ROBOTS_URDF_CHUNKED_DERIVATIVES_H_
 
+#include <ceres/jet.h>
+
 #include <algorithm>
 #include <vector>
-
-#include <ceres/jet.h>
 
 namespace dirtrel {
 namespace urdf {

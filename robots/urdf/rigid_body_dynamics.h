@@ -84,8 +84,8 @@ ChainPose<T> ForwardKinematics(const ChainModel& model, const T* q) {
 // tau = M(q) qdd + C(q, qd) qd - (generalised force of `gravity`); with gravity = the model's,
 // that is M qdd + C qd + g(q). See the top of this file.
 template <typename T>
-void InverseDynamics(const ChainModel& model, const ChainPose<T>& pose, const T* qd,
-                     const T* qdd, const Eigen::Vector3d& gravity, T* tau) {
+void InverseDynamics(const ChainModel& model, const ChainPose<T>& pose, const T* qd, const T* qdd,
+                     const Eigen::Vector3d& gravity, T* tau) {
   const int n = model.NumJoints();
   std::vector<Vec3<T>> force(n + 2, Vec3<T>::Zero()), moment(n + 2, Vec3<T>::Zero());
   std::vector<Vec3<T>> com(n + 1);
@@ -105,19 +105,18 @@ void InverseDynamics(const ChainModel& model, const ChainPose<T>& pose, const T*
     com[i] = pose.Point(i, body.com);
     const Vec3<T> r = com[i] - pose.origin[i];
     const Vec3<T> ac = a + Cross(wd, r) + Cross(w, Cross(w, r));
-    const Mat3<T> inertia =
-        pose.rotation[i] * Lift<T>(body.inertia) * pose.rotation[i].Transpose();
+    const Mat3<T> inertia = pose.rotation[i] * Lift<T>(body.inertia) * pose.rotation[i].Transpose();
     force[i] = sdk::Constant<T>(body.mass) * ac;
     moment[i] = inertia * wd + Cross(w, inertia * w) + Cross(r, force[i]);
   }
   for (int i = n; i >= 1; --i) {
     if (i < n) {
       force[i] = force[i] + force[i + 1];
-      moment[i] = moment[i] + moment[i + 1] + Cross(pose.origin[i + 1] - pose.origin[i],
-                                                   force[i + 1]);
+      moment[i] =
+          moment[i] + moment[i + 1] + Cross(pose.origin[i + 1] - pose.origin[i], force[i + 1]);
     }
     tau[i - 1] = model.joints[i - 1].type == JointType::kRevolute ? Dot(pose.axis[i], moment[i])
-                                                                   : Dot(pose.axis[i], force[i]);
+                                                                  : Dot(pose.axis[i], force[i]);
   }
 }
 
@@ -153,8 +152,8 @@ std::vector<T> MassMatrix(const ChainModel& model, const ChainPose<T>& pose) {
     for (int i = 1; i <= j; ++i) {
       const bool rev_i = model.joints[i - 1].type == JointType::kRevolute;
       const Vec3<T>& zi = pose.axis[i];
-      const T mij = rev_i ? Dot(zi, moment) + Dot(Cross(pose.origin[i], zi), force)
-                          : Dot(zi, force);
+      const T mij =
+          rev_i ? Dot(zi, moment) + Dot(Cross(pose.origin[i], zi), force) : Dot(zi, force);
       M[(i - 1) * n + (j - 1)] = mij;
       M[(j - 1) * n + (i - 1)] = mij;
     }
@@ -178,8 +177,8 @@ void AddFrameForceTorques(const ChainModel& model, const ChainPose<T>& pose, con
 
 // qdd = M(q)^{-1} (tau - C(q, qd) qd - g(q)). Returns false if M is not positive definite.
 template <typename T>
-bool ForwardDynamics(const ChainModel& model, const ChainPose<T>& pose, const T* qd,
-                     const T* tau, T* qdd) {
+bool ForwardDynamics(const ChainModel& model, const ChainPose<T>& pose, const T* qd, const T* tau,
+                     T* qdd) {
   const int n = model.NumJoints();
   const std::vector<T> zero(n, sdk::Constant<T>(0.0));
   std::vector<T> rhs(n);

@@ -1,12 +1,12 @@
 #include "robots/urdf/urdf_chain_parser.h"
 
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
 #include <fstream>
 #include <sstream>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "robots/urdf/cholesky_solve.h"
 #include "robots/urdf/rigid_body_dynamics.h"
@@ -61,13 +61,20 @@ BodyInertia LinkInertia(const ::urdf::Link& link) {
 
 const char* TypeName(int type) {
   switch (type) {
-    case ::urdf::Joint::REVOLUTE: return "revolute";
-    case ::urdf::Joint::CONTINUOUS: return "continuous";
-    case ::urdf::Joint::PRISMATIC: return "prismatic";
-    case ::urdf::Joint::FLOATING: return "floating";
-    case ::urdf::Joint::PLANAR: return "planar";
-    case ::urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case ::urdf::Joint::REVOLUTE:
+      return "revolute";
+    case ::urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case ::urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case ::urdf::Joint::FLOATING:
+      return "floating";
+    case ::urdf::Joint::PLANAR:
+      return "planar";
+    case ::urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -83,7 +90,8 @@ class ChainBuilder {
     moving_child_.push_back("");
     Visit(*root, 0, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
     if (model_.joints.empty()) {
-      throw UrdfError(source_ + ": no revolute, continuous or prismatic joint; the robot "
+      throw UrdfError(source_ +
+                      ": no revolute, continuous or prismatic joint; the robot "
                       "must have at least one moving joint");
     }
     CheckMassMatrix();
@@ -111,7 +119,8 @@ class ChainBuilder {
           position + rotation * PositionOf(joint->parent_to_joint_origin_transform);
       if (joint->mimic) {
         throw UrdfError(source_ + ": joint '" + joint->name + "' mimics joint '" +
-                        joint->mimic->joint_name + "'; mimic joints are not supported. Remove "
+                        joint->mimic->joint_name +
+                        "'; mimic joints are not supported. Remove "
                         "the <mimic> element (the joint becomes independent) or make it fixed.");
       }
       switch (joint->type) {
@@ -154,13 +163,13 @@ class ChainBuilder {
     moving_child_.push_back("");
     ChainJoint j;
     j.name = joint.name;
-    j.type = joint.type == ::urdf::Joint::PRISMATIC ? JointType::kPrismatic
-                                                    : JointType::kRevolute;
+    j.type = joint.type == ::urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
     j.origin_position = position;
     j.origin_rotation = rotation;
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 0.0)) {
-      throw UrdfError(source_ + ": joint '" + joint.name + "' has a zero axis; give "
+      throw UrdfError(source_ + ": joint '" + joint.name +
+                      "' has a zero axis; give "
                       "<axis xyz=\"0 0 1\"/> or another non-zero direction");
     }
     j.axis = axis.normalized();
@@ -193,11 +202,11 @@ class ChainBuilder {
       for (int i = 0; i < n; ++i) {
         if (!(M[i * n + i] > 0.0)) joints += (joints.empty() ? "" : ", ") + model_.joints[i].name;
       }
-      throw UrdfError(source_ + ": the mass matrix is singular" +
-                      (joints.empty() ? std::string() : " (no inertia beyond joint(s) " + joints +
-                                                            ")") +
-                      ": a link moved by a joint has no <inertial> with positive mass and "
-                      "inertia. Give the moving links an <inertial> element.");
+      throw UrdfError(
+          source_ + ": the mass matrix is singular" +
+          (joints.empty() ? std::string() : " (no inertia beyond joint(s) " + joints + ")") +
+          ": a link moved by a joint has no <inertial> with positive mass and "
+          "inertia. Give the moving links an <inertial> element.");
     }
   }
 
@@ -217,9 +226,10 @@ ChainModel ParseUrdfString(const std::string& xml, const std::string& source) {
     log = capture.messages();
   }
   if (!urdf) {
-    throw UrdfError(source + ": not a valid URDF (liburdfdom: " +
-                    (log.empty() ? std::string("no message") : log) +
-                    "). Check the file with check_urdf, or compare it with data/robots/two_link.urdf.");
+    throw UrdfError(
+        source +
+        ": not a valid URDF (liburdfdom: " + (log.empty() ? std::string("no message") : log) +
+        "). Check the file with check_urdf, or compare it with data/robots/two_link.urdf.");
   }
   return ChainBuilder(source).Build(*urdf);
 }
@@ -227,7 +237,8 @@ ChainModel ParseUrdfString(const std::string& xml, const std::string& source) {
 ChainModel ParseUrdfFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) {
-    throw UrdfError("URDF file '" + path + "' cannot be read (missing, or no permission). A "
+    throw UrdfError("URDF file '" + path +
+                    "' cannot be read (missing, or no permission). A "
                     "relative path in a problem file is relative to the problem file's "
                     "directory.");
   }

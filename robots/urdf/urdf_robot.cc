@@ -47,16 +47,16 @@ bool AllFinite(const double* v, int n) {
 
 std::unique_ptr<UrdfRobot> UrdfRobot::Create(const RobotConfiguration& configuration) {
   if (configuration.model_file.empty()) {
-    throw UrdfError("the urdf robot needs a model file: robot: {plugin: urdf, file: arm.urdf, "
-                    "disturbance_frame: <link>}");
+    throw UrdfError(
+        "the urdf robot needs a model file: robot: {plugin: urdf, file: arm.urdf, "
+        "disturbance_frame: <link>}");
   }
   return FromChain(ParseUrdfFile(configuration.model_file), configuration.model_file,
                    configuration.options);
 }
 
-std::unique_ptr<UrdfRobot> UrdfRobot::FromChain(
-    ChainModel chain, const std::string& source,
-    const std::map<std::string, std::string>& options) {
+std::unique_ptr<UrdfRobot> UrdfRobot::FromChain(ChainModel chain, const std::string& source,
+                                                const std::map<std::string, std::string>& options) {
   for (const auto& option : options) {
     if (option.first != kDisturbanceFrameOption && option.first != kPayloadLinkOption) {
       throw UrdfError(source + ": the urdf robot has no option '" + option.first +
@@ -68,7 +68,8 @@ std::unique_ptr<UrdfRobot> UrdfRobot::FromChain(
   if (frame == options.end()) {
     throw UrdfError(source + ": the urdf robot needs the option " + kDisturbanceFrameOption +
                     ", the link where the disturbance force acts (robot: {plugin: urdf, file: "
-                    "..., disturbance_frame: <link>}); the links are: " + chain.FrameNames());
+                    "..., disturbance_frame: <link>}); the links are: " +
+                    chain.FrameNames());
   }
   const int disturbance = FrameIndex(chain, frame->second, source, kDisturbanceFrameOption);
   const auto payload = options.find(kPayloadLinkOption);
@@ -129,10 +130,10 @@ std::vector<std::string> UrdfRobot::DisturbanceNames() const {
 }
 
 std::vector<ParameterInfo> UrdfRobot::Parameters() const {
-  return {{"payload_mass", "kg", "mass of link " + chain_.frames[payload_frame_].name,
-           payload_mass_},
-          {"g", "m/s^2", "gravitational acceleration (along -z of the root link)",
-           -chain_.gravity.z()}};
+  return {
+      {"payload_mass", "kg", "mass of link " + chain_.frames[payload_frame_].name, payload_mass_},
+      {"g", "m/s^2", "gravitational acceleration (along -z of the root link)",
+       -chain_.gravity.z()}};
 }
 
 bool UrdfRobot::SetParameter(const std::string& name, double value, std::string* error) {
@@ -180,8 +181,7 @@ std::vector<double> UrdfRobot::Stack(const double* x, const double* u, const dou
   return z;
 }
 
-bool UrdfRobot::Dynamics(const double* x, const double* u, const double* w,
-                         double* xdot) const {
+bool UrdfRobot::Dynamics(const double* x, const double* u, const double* w, double* xdot) const {
   const std::vector<double> z = Stack(x, u, w);
   const std::vector<Precise> zp(z.begin(), z.end());
   std::vector<Precise> out(NumStates());
@@ -205,8 +205,7 @@ bool UrdfRobot::Hessian(const double* x, const double* u, const double* w, doubl
   const int nz = static_cast<int>(z.size()), nx = NumStates();
   const auto f = [this](const auto* zz, auto* out) { return Evaluate(zz, out); };
   return ChunkedHessian<kLanes>(f, nz, nx, z.data(), xdot, jacobian, hessian) &&
-         AllFinite(xdot, nx) && AllFinite(jacobian, nx * nz) &&
-         AllFinite(hessian, nx * nz * nz);
+         AllFinite(xdot, nx) && AllFinite(jacobian, nx * nz) && AllFinite(hessian, nx * nz * nz);
 }
 
 }  // namespace urdf

@@ -61,12 +61,11 @@ class UrdfRobot final : public RobotModel {
   std::vector<ParameterInfo> Parameters() const override;
   bool SetParameter(const std::string& name, double value, std::string* error) override;
 
-  bool Dynamics(const double* x, const double* u, const double* w,
-                double* xdot) const override;
+  bool Dynamics(const double* x, const double* u, const double* w, double* xdot) const override;
   bool Jacobian(const double* x, const double* u, const double* w, double* xdot,
                 double* jacobian) const override;
-  bool Hessian(const double* x, const double* u, const double* w, double* xdot,
-               double* jacobian, double* hessian) const override;
+  bool Hessian(const double* x, const double* u, const double* w, double* xdot, double* jacobian,
+               double* hessian) const override;
 
  private:
   // f on z = [x; u; w] for any scalar (double, Jets).

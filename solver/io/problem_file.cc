@@ -665,8 +665,8 @@ void ParseRobot(Reader* reader, const YAML::Node& node, Problem* problem) {
   const char* example = "robot: {plugin: urdf, file: ../robots/two_link.urdf}";
   for (const auto& entry : node) {
     if (!entry.first.IsScalar()) {
-      reader->Fail(entry.first, "a key of 'robot' must be a plain name, like " +
-                                    std::string(example));
+      reader->Fail(entry.first,
+                   "a key of 'robot' must be a plain name, like " + std::string(example));
     }
     const std::string key = entry.first.Scalar(), field = "robot." + key;
     if (reader->LineOf(field) > 0) reader->Fail(entry.first, "duplicate key '" + field + "'");
@@ -685,8 +685,8 @@ void ParseRobot(Reader* reader, const YAML::Node& node, Problem* problem) {
     }
   }
   if (problem->robot.empty()) {
-    reader->Fail(node, "the 'robot' map needs 'plugin', the robot plugin's name: " +
-                           std::string(example));
+    reader->Fail(node,
+                 "the 'robot' map needs 'plugin', the robot plugin's name: " + std::string(example));
   }
 }
 

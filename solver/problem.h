@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "dirtrel/robot_configuration.h"
+
 namespace dirtrel {
 
 enum class Integrator { kEuler, kMidpoint, kRk4 };
@@ -167,6 +169,9 @@ struct SimulationSpec {
 struct Problem {
   std::string source;  // the file it came from, for messages
   std::string robot;
+  // The model file and options of `robot: {plugin: ..., file: ..., key: value}`; empty for
+  // `robot: <name>` (dirtrel/robot_configuration.h).
+  RobotConfiguration robot_configuration;
   // Robot parameters, applied in this order (a value overrides the plugin's default).
   std::vector<std::pair<std::string, double>> parameters;
   Integrator integrator = Integrator::kMidpoint;

@@ -28,7 +28,7 @@ foreach(src ${DIRTREL_TESTS})
   dirtrel_set_warnings(${name})
   # Tests need the plugins (and the solver binary, for command-line tests) to be built.
   add_dependencies(${name} dirtrel_robot_pendulum dirtrel_robot_cartpole dirtrel_robot_linear
-                           dirtrel_robot_quadrotor
+                           dirtrel_robot_quadrotor dirtrel_robot_urdf
                            dirtrel_solve)
   foreach(p ${DIRTREL_TEST_PLUGINS})
     get_filename_component(pname ${p} NAME_WE)
@@ -43,6 +43,7 @@ endforeach()
 # of tree against it, checks the plugin and solves its swing-up.
 add_dependencies(check_plugin_test dirtrel_check_plugin)
 target_link_libraries(plugin_derivatives_test PRIVATE dirtrel_plugin_check)
+target_link_libraries(urdf_plugin_test PRIVATE dirtrel_plugin_check)
 target_link_libraries(factorisation_cost_test PRIVATE dirtrel_factorisation_cost)
 add_test(NAME install_out_of_tree_acrobot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
@@ -64,3 +65,8 @@ add_dependencies(output_directory_test dirtrel_simulate)
 add_test(NAME docs_links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_links.py
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_links PROPERTIES LABELS docs)
+
+# The URDF robot's chain library (robots/urdf/).
+target_link_libraries(rigid_body_dynamics_test PRIVATE dirtrel_urdf)
+target_link_libraries(urdf_robot_test PRIVATE dirtrel_urdf)
+add_dependencies(urdf_plugin_test dirtrel_robot_urdf)

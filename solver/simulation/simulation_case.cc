@@ -70,6 +70,7 @@ SimulationSettings SimulationSettingsOf(const SimulateOptions& options) {
     settings.bounds_source = options.problem;
     settings.problem_goal = file.problem.goal;
     settings.problem_robot = file.problem.robot;
+    settings.robot_configuration = file.problem.robot_configuration;
     settings.check_path = true;
     settings.path = PathConstraintsOf(file.problem);
     settings.simulation = file.problem.simulation;
@@ -106,8 +107,10 @@ std::vector<SimulationCase> LoadSimulationCases(const SimulationSettings& settin
       throw InputError(c.path + ": robot '" + c.plan.robot + "' but --problem=" + o.problem +
                        " is for robot '" + settings.problem_robot + "'");
     }
-    c.plant = o.robot_path.empty() ? LoadRobot(c.plan.robot, RobotSearchPath(o.plugin_dir))
-                                   : LoadRobotFromFile(o.robot_path);
+    c.plant = o.robot_path.empty()
+                  ? LoadRobot(c.plan.robot, RobotSearchPath(o.plugin_dir),
+                              settings.robot_configuration)
+                  : LoadRobotFromFile(o.robot_path, settings.robot_configuration);
     if (c.plant->Name() != c.plan.robot) {
       throw InputError(c.path + ": solved for robot '" + c.plan.robot + "' but --robot_path=" +
                        o.robot_path + " is robot '" + c.plant->Name() + "'");

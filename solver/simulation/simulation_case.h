@@ -34,6 +34,9 @@ struct SimulationSettings {
   std::string bounds_source;         // where they came from: the problem file or "flags"
   Eigen::VectorXd problem_goal;      // empty without a problem
   std::string problem_robot;         // empty without a problem
+  // The problem's model file and robot options (empty without a problem): solution files
+  // record the robot's name only.
+  RobotConfiguration robot_configuration;
   // The problem's state and input bounds and obstacles, checked on every substep of every run.
   bool check_path = false;
   PathConstraints path;

@@ -39,7 +39,8 @@ DEFINE_string(solution, "",
               "and DIRTREL) under identical conditions. Required.");
 DEFINE_string(labels, "", "Names of the solutions in outputs, comma-separated (default: method).");
 DEFINE_string(problem, "",
-              "Problem file: the actuator limits U (constraints.input_bounds) and the goal.");
+              "Problem file: the actuator limits U (constraints.input_bounds), the goal, and "
+              "the robot's model file and options (robot: {plugin: urdf, file: ...}).");
 DEFINE_string(u_lower, "", "Input lower bounds, comma-separated (overrides --problem; -inf ok).");
 DEFINE_string(u_upper, "", "Input upper bounds, comma-separated (overrides --problem; inf ok).");
 DEFINE_string(goal, "",

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "common/join.h"
+#include "common/split_list.h"
 #include "plugins/loader.h"
 #include "solver/error.h"
 #include "solver/io/output_directory.h"
@@ -23,19 +24,6 @@ void ConfigurePlant(const SimulationCase& c, const SimulationSettings& settings,
   ApplyParameters(c.plant.get(), c.plan.parameters, c.path + " (parameters)");
   ApplyParameters(c.plant.get(), settings.options.set, "--set");
   ApplyParameters(c.plant.get(), extra, "plant parameter");
-}
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> out;
-  if (text.empty()) return out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 // The states named or indexed by `flag` ("theta,1", "none", or "" for `default_name`).

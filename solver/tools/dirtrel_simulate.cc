@@ -24,6 +24,7 @@
 #include <gflags/gflags.h>
 #include <Eigen/Core>
 
+#include "common/split_list.h"
 #include "solver/error.h"
 #include "solver/io/parse_number.h"
 #include "solver/simulation/disturbance_spec.h"
@@ -79,19 +80,7 @@ DEFINE_bool(plot, true, "Write the PNG plots (needs gnuplot).");
 namespace {
 
 using dirtrel::InputError;
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> out;
-  if (text.empty()) return out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
+using dirtrel::SplitList;
 
 // A comma-separated list of numbers; an empty text is the empty vector.
 Eigen::VectorXd ParseVector(const std::string& text, const std::string& what) {

@@ -130,6 +130,8 @@ TEST(ReducedRobustPart, AdjointGradientEqualsCeresGradient) {
   ASSERT_TRUE(part.GaussNewton(&JtJ));
   ceres::CRSMatrix crs;
   ASSERT_TRUE(d.penalized->problem().Evaluate(eo, &ceres_cost, nullptr, nullptr, &crs));
+  // Ceres keeps the constant block's column (zero), so that J has the part's column order.
+  ASSERT_EQ(crs.num_cols, int(gradient.size()));
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
   for (int r = 0; r < crs.num_rows; ++r) {
     for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];

@@ -41,6 +41,8 @@ bool EvaluateSparse(ceres::Problem* problem, const StructuredQuasiNewtonOptions&
   }
   if (!std::isfinite(out->cost)) return false;
   if (!jacobian) return true;
+  // Ceres gives constant blocks zero columns; any other shape is not this solver's column order.
+  if (crs.num_cols != n || gradient.size() != size_t(n)) return false;
   out->gradient = Eigen::Map<const Eigen::VectorXd>(gradient.data(), n);
   const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> J(
       crs.num_rows, crs.num_cols, int(crs.values.size()), crs.rows.data(), crs.cols.data(),

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "dirtrel/robot_configuration.h"
 #include "dirtrel/robot_model.h"
 #include "solver/problem.h"
 #include "solver/simulation/closed_loop_simulator.h"

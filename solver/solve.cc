@@ -50,7 +50,9 @@ struct DirtrelRun {
 // one augmented-Lagrangian run. The inner solver is SolveProjectedLm without dependent
 // variables, i.e. Levenberg-Marquardt with the piecewise model of the penalised inequalities,
 // unless the problem asks for `ceres` (Ceres' LM, whose model cannot see inequality rows that
-// a step activates). `funnel` holds P and S by the recursions at the result.
+// a step activates) or `quasi_newton` (SolveStructuredQuasiNewton: Gauss-Newton on DIRTRAN's
+// blocks, damped BFGS on the robust part). `funnel` holds P and S by the recursions at the
+// result.
 DirtrelRun RunReducedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                              TrajectoryVariables* vars, AugmentedLagrangianOptions al,
                              const OuterIterationCallback& on_iteration) {

@@ -12,19 +12,12 @@
 
 #include "solver/constraints/augmented_lagrangian.h"
 #include "solver/constraints/penalized_problem.h"
+#include "tests/support/offset_cost.h"
 
 namespace dirtrel {
 namespace {
 
-// c = x - target
-struct Offset {
-  double target;
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] - T(target);
-    return true;
-  }
-};
+using testing_support::OffsetCost;
 
 // r = (1 - x, 10 (y - x^2)): Rosenbrock's valley, 1/2 |r|^2 minimal at (1, 1).
 struct Rosenbrock {
@@ -52,8 +45,7 @@ struct Inconsistent {
   PenalizedProblem p;
   Inconsistent() {
     for (double target : {0.0, 4.0}) {
-      p.AddEquality(std::make_unique<ceres::AutoDiffCostFunction<Offset, 1, 1>>(
-                        new Offset{target}),
+      p.AddEquality(OffsetCost(target),
                     {&x}, "x = " + std::to_string(target));
     }
   }

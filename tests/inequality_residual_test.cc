@@ -23,27 +23,13 @@
 #include "solver/constraints/constraint_block.h"
 #include "solver/constraints/penalty_state.h"
 #include "solver/residuals/autodiff.h"
+#include "tests/support/coupled_constraint.h"
 #include "tests/support/jacobian_check.h"
 
 namespace dirtrel {
 namespace {
 
-// g(x) = [x0 x1 - 0.5;  1.5 - x0^2 - 0.3 x2;  exp(x1 / 2) - x2]: nonlinear and coupled, so the
-// wrapper's chain rule is exercised with a dense Jacobian.
-class CoupledConstraint {
- public:
-  std::vector<int> ParameterBlockSizes() const { return {3}; }
-  int NumResiduals() const { return 3; }
-  template <typename T>
-  bool operator()(T const* const* p, T* g) const {
-    using sdk::Constant;
-    const T* x = p[0];
-    g[0] = x[0] * x[1] - Constant<T>(0.5);
-    g[1] = Constant<T>(1.5) - x[0] * x[0] - Constant<T>(0.3) * x[2];
-    g[2] = exp(Constant<T>(0.5) * x[1]) - x[2];
-    return true;
-  }
-};
+using testing_support::CoupledConstraint;
 
 std::vector<double> HandG(const std::vector<double>& x) {
   return {x[0] * x[1] - 0.5, 1.5 - x[0] * x[0] - 0.3 * x[2], std::exp(0.5 * x[1]) - x[2]};

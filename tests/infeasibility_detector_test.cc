@@ -11,6 +11,7 @@
 
 #include "solver/constraints/augmented_lagrangian.h"
 #include "solver/constraints/penalized_problem.h"
+#include "tests/support/offset_cost.h"
 
 namespace dirtrel {
 namespace {
@@ -74,21 +75,13 @@ TEST(InfeasibilityDetector, UnconvergedInnerSolvesAndPhaseChangesRestartTheWindo
   }
 }
 
-// c = x - target
-struct Offset {
-  double target;
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] - T(target);
-    return true;
-  }
-};
+using testing_support::OffsetCost;
 
 TEST(InfeasibilityDetector, OuterLoopStopsAndListsBothEqualities) {
   double x = 0.3;
   PenalizedProblem p;
   for (double target : {0.0, 4.0}) {
-    p.AddEquality(std::make_unique<ceres::AutoDiffCostFunction<Offset, 1, 1>>(new Offset{target}),
+    p.AddEquality(OffsetCost(target),
                   {&x}, "x = " + std::to_string(int(target)));
   }
   AugmentedLagrangianOptions o;

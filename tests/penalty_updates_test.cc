@@ -12,23 +12,12 @@
 #include <gtest/gtest.h>
 
 #include "solver/constraints/penalized_problem.h"
+#include "tests/support/offset_cost.h"
 
 namespace dirtrel {
 namespace {
 
-// c = x - target (an equality), or g = x - target >= 0 (an inequality).
-struct Offset {
-  double target;
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] - T(target);
-    return true;
-  }
-};
-
-std::unique_ptr<ceres::CostFunction> OffsetCost(double target) {
-  return std::make_unique<ceres::AutoDiffCostFunction<Offset, 1, 1>>(new Offset{target});
-}
+using testing_support::OffsetCost;
 
 // Four blocks on one variable x = 1: equality c = x - 0.5 = 0.5, equality c = x - 1 = 0,
 // inequality g = x - 3 = -2 (violated by 2), inequality g = x - 0 = 1 (inactive).

@@ -37,6 +37,7 @@
 #include "solver/residuals/minimum_time_residual.h"
 #include "solver/residuals/running_cost_residual.h"
 #include "solver/residuals/terminal_cost_residual.h"
+#include "tests/support/coupled_constraint.h"
 #include "tests/support/jacobian_check.h"
 
 namespace dirtrel {
@@ -51,21 +52,7 @@ struct ResidualCase {
   Params params;  // a point away from every kink (max, bound switch, barrier edge)
 };
 
-// g(x) = [x0 x1 - 0.5;  1.5 - x0^2 - 0.3 x2;  exp(x1 / 2) - x2]: nonlinear and coupled.
-class CoupledConstraint {
- public:
-  std::vector<int> ParameterBlockSizes() const { return {3}; }
-  int NumResiduals() const { return 3; }
-  template <typename T>
-  bool operator()(T const* const* p, T* g) const {
-    using sdk::Constant;
-    const T* x = p[0];
-    g[0] = x[0] * x[1] - Constant<T>(0.5);
-    g[1] = Constant<T>(1.5) - x[0] * x[0] - Constant<T>(0.3) * x[2];
-    g[2] = exp(Constant<T>(0.5) * x[1]) - x[2];
-    return true;
-  }
-};
+using testing_support::CoupledConstraint;
 
 // Non-symmetric, non-diagonal square roots of the weights.
 Eigen::MatrixXd SqrtQ() {

@@ -1,15 +1,23 @@
 #include "solver/reduced/reduced_robust_part.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
-
-#include "solver/constraints/penalty_decorator.h"
 
 namespace dirtrel {
 
 ReducedRobustPart::ReducedRobustPart(const ReducedDirtrelProblem* problem,
                                      const TrajectoryVariables* vars)
-    : problem_(problem), vars_(vars) {}
+    : problem_(problem), vars_(vars) {
+  const ceres::Problem& ceres_problem = problem_->penalized->problem();
+  for (ceres::ResidualBlockId id : problem_->output_blocks) {
+    maps_.push_back(
+        dynamic_cast<const PenaltyDecorator*>(ceres_problem.GetCostFunctionForResidualBlock(id)));
+    if (maps_.back() == nullptr) {
+      throw std::logic_error("ReducedRobustPart: a robust output is not a penalty residual");
+    }
+  }
+}
 
 bool ReducedRobustPart::Map(Eigen::VectorXd* values, Eigen::VectorXd* slopes) const {
   const ReducedEvaluation& e = *problem_->evaluation;
@@ -17,14 +25,10 @@ bool ReducedRobustPart::Map(Eigen::VectorXd* values, Eigen::VectorXd* slopes) co
   values->resize(o.size());
   slopes->resize(o.size());
   const auto& outputs = e.funnel().outputs();
-  const ceres::Problem& ceres_problem = problem_->penalized->problem();
   for (size_t k = 0; k < outputs.size(); ++k) {
-    const auto* decorator = dynamic_cast<const PenaltyDecorator*>(
-        ceres_problem.GetCostFunctionForResidualBlock(problem_->output_blocks[k]));
-    if (decorator == nullptr) return false;
     for (int i = 0; i < outputs[k].rows; ++i) {
       const int row = outputs[k].first_row + i;
-      if (!decorator->Apply(i, o[row], &(*values)[row], &(*slopes)[row])) return false;
+      if (!maps_[k]->Apply(i, o[row], &(*values)[row], &(*slopes)[row])) return false;
     }
   }
   return values->allFinite() && slopes->allFinite();

@@ -9,8 +9,11 @@
 #ifndef DIRTREL_SOLVER_REDUCED_REDUCED_ROBUST_PART_H_
 #define DIRTREL_SOLVER_REDUCED_REDUCED_ROBUST_PART_H_
 
+#include <vector>
+
 #include <Eigen/Core>
 
+#include "solver/constraints/penalty_decorator.h"
 #include "solver/optimizer/dense_residual_part.h"
 #include "solver/reduced/reduced_transcription.h"
 
@@ -18,7 +21,8 @@ namespace dirtrel {
 
 class ReducedRobustPart final : public DenseResidualPart {
  public:
-  // `problem` (and its trajectory) must outlive this object.
+  // `problem` (and its trajectory) must outlive this object. std::logic_error if an output's
+  // residual block is not a penalty residual.
   ReducedRobustPart(const ReducedDirtrelProblem* problem, const TrajectoryVariables* vars);
 
   bool Evaluate(double* cost, Eigen::VectorXd* gradient) override;
@@ -30,6 +34,7 @@ class ReducedRobustPart final : public DenseResidualPart {
 
   const ReducedDirtrelProblem* problem_;
   const TrajectoryVariables* vars_;
+  std::vector<const PenaltyDecorator*> maps_;  // per output: its residual block's map
 };
 
 }  // namespace dirtrel

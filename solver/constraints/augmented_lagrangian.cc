@@ -217,7 +217,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
     record.worst = v.worst;
     record.failed_evaluations = pp->failures().count() - failures_before;
     {
-      const KktResidual kkt = MeasureKktResidual(pp);
+      const KktResidual kkt = MeasureKktResidual(pp, v);
       if (kkt.measured) record.stationarity = kkt.stationarity;
     }
     if (record.failed_evaluations > 0) record.last_failed_evaluation = pp->failures().Last();
@@ -327,7 +327,7 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   }
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
-  result.kkt = MeasureKktResidual(pp);
+  result.kkt = MeasureKktResidual(pp, result.violation);
   result.failed_evaluations = pp->failures().count();
   result.last_failed_evaluation = pp->failures().Last();
   if (result.status == OuterLoopStatus::kInfeasible) result.unmet = pp->UnmetConstraints(options.tolerance);

@@ -8,11 +8,10 @@
 
 namespace dirtrel {
 
-KktResidual MeasureKktResidual(PenalizedProblem* pp) {
+KktResidual MeasureKktResidual(PenalizedProblem* pp, const ViolationReport& v) {
   KktResidual k;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   k.stationarity = k.complementarity = nan;
-  const ViolationReport v = pp->Violation();
   k.feasibility = v.max();
   if (v.evaluation_failed) return k;
   const PenaltyState& state = pp->state();

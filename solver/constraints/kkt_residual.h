@@ -34,7 +34,11 @@ struct KktResidual {
   double max() const { return std::max({stationarity, complementarity, feasibility}); }
 };
 
-KktResidual MeasureKktResidual(PenalizedProblem* problem);
+// `violation`: problem->Violation() at the current parameter values, which the caller has.
+KktResidual MeasureKktResidual(PenalizedProblem* problem, const ViolationReport& violation);
+inline KktResidual MeasureKktResidual(PenalizedProblem* problem) {
+  return MeasureKktResidual(problem, problem->Violation());
+}
 
 }  // namespace dirtrel
 

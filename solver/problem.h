@@ -44,6 +44,11 @@ constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before
 // recursions and their Jacobians composed by tangent and adjoint sweeps (reduced/); `auto`
 // (default) picks one per problem (ChooseFormulation, reduced/formulation_choice.h).
 enum class Formulation { kAuto, kReduced, kLifted };
+// DIRTRAN's NLP solver (DIRTRAN runs, and DIRTREL's warm start): the augmented-Lagrangian
+// outer loop around a least-squares inner solver (constraints/augmented_lagrangian.h), or the
+// primal-dual interior-point method with the exact Hessian of the Lagrangian
+// (optimizer/interior_point.h).
+enum class NlpSolver { kAugmentedLagrangian, kInteriorPoint };
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -155,6 +160,7 @@ struct SolverSettings : OuterLoopSettings {
   bool analytic_lifted_jacobians = true;
   InnerSolver dirtrel_inner_solver = InnerSolver::kAuto;  // of the lifted formulation
   Formulation formulation = Formulation::kAuto;
+  NlpSolver nlp_solver = NlpSolver::kAugmentedLagrangian;
 };
 
 // How dirtrel_simulate judges a closed-loop run of this problem's plan (the `simulation`

@@ -74,6 +74,16 @@ const char* ToString(Formulation formulation) {
   return "unknown";
 }
 
+const char* ToString(NlpSolver solver) {
+  switch (solver) {
+    case NlpSolver::kAugmentedLagrangian:
+      return "augmented_lagrangian";
+    case NlpSolver::kInteriorPoint:
+      return "interior_point";
+  }
+  return "unknown";
+}
+
 namespace {
 
 constexpr Integrator kIntegrators[] = {Integrator::kEuler, Integrator::kMidpoint, Integrator::kRk4};
@@ -85,6 +95,7 @@ constexpr InnerSolver kInnerSolvers[] = {InnerSolver::kProjected, InnerSolver::k
                                          InnerSolver::kAuto, InnerSolver::kQuasiNewton};
 constexpr Formulation kFormulations[] = {Formulation::kAuto, Formulation::kReduced,
                                          Formulation::kLifted};
+constexpr NlpSolver kNlpSolvers[] = {NlpSolver::kAugmentedLagrangian, NlpSolver::kInteriorPoint};
 
 // Finds `name` among the ToString names of `values`.
 template <typename Enum, size_t kCount>
@@ -124,11 +135,16 @@ bool ParseFormulation(const std::string& name, Formulation* out) {
   return ParseEnum(name, kFormulations, out);
 }
 
+bool ParseNlpSolver(const std::string& name, NlpSolver* out) {
+  return ParseEnum(name, kNlpSolvers, out);
+}
+
 std::vector<std::string> IntegratorNames() { return NamesOf(kIntegrators); }
 std::vector<std::string> MethodNames() { return NamesOf(kMethods); }
 std::vector<std::string> RobustRuleNames() { return NamesOf(kRobustRules); }
 std::vector<std::string> InequalityMethodNames() { return NamesOf(kInequalityMethods); }
 std::vector<std::string> InnerSolverNames() { return NamesOf(kInnerSolvers); }
 std::vector<std::string> FormulationNames() { return NamesOf(kFormulations); }
+std::vector<std::string> NlpSolverNames() { return NamesOf(kNlpSolvers); }
 
 }  // namespace dirtrel

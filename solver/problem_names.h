@@ -20,6 +20,7 @@ const char* ToString(RobustRule rule);
 const char* ToString(InequalityMethod method);
 const char* ToString(InnerSolver solver);
 const char* ToString(Formulation formulation);
+const char* ToString(NlpSolver solver);
 
 // Parse a name; return false, leaving *out alone, if it is unknown.
 bool ParseIntegrator(const std::string& name, Integrator* out);
@@ -28,6 +29,7 @@ bool ParseRobustRule(const std::string& name, RobustRule* out);
 bool ParseInequalityMethod(const std::string& name, InequalityMethod* out);
 bool ParseInnerSolver(const std::string& name, InnerSolver* out);
 bool ParseFormulation(const std::string& name, Formulation* out);
+bool ParseNlpSolver(const std::string& name, NlpSolver* out);
 
 // Every name of an enum, in declaration order, for messages: {"euler", "midpoint", "rk4"}.
 std::vector<std::string> IntegratorNames();
@@ -36,6 +38,7 @@ std::vector<std::string> RobustRuleNames();
 std::vector<std::string> InequalityMethodNames();
 std::vector<std::string> InnerSolverNames();
 std::vector<std::string> FormulationNames();
+std::vector<std::string> NlpSolverNames();
 
 }  // namespace dirtrel
 

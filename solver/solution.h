@@ -87,6 +87,9 @@ struct Solution {
   // DIRTREL: the formulation that ran, "reduced" or "lifted" (empty for DIRTRAN), and the
   // one asked for ("auto", "reduced" or "lifted").
   std::string formulation, formulation_requested;
+  // DIRTRAN's NLP solver (DIRTRAN runs and DIRTREL's warm start): "augmented_lagrangian" or
+  // "interior_point".
+  std::string nlp_solver;
   std::vector<OuterIterationRecord> history;
   // Status "infeasible": each constraint block not met at x, u, h and its violation, largest
   // first (README, "Exit codes").

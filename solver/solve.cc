@@ -12,6 +12,7 @@
 #include "solver/interrupt.h"
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
+#include "solver/optimizer/interior_point.h"
 #include "solver/optimizer/structured_quasi_newton.h"
 #include "solver/problem_names.h"
 #include "solver/reduced/formulation_choice.h"
@@ -28,13 +29,20 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// DIRTRAN on `vars` (in place).
+// DIRTRAN on `vars` (in place), with the problem's NLP solver. The interior-point method's
+// iterations are bounded by max_inner_iterations.
 AugmentedLagrangianResult RunDirtran(const Problem& problem, std::shared_ptr<RobotModel> robot,
                                      TrajectoryVariables* vars,
                                      const AugmentedLagrangianOptions& al,
                                      const OuterIterationCallback& on_iteration) {
   PenalizedProblem penalized;
   AddDirtranTerms(problem, robot, vars, &penalized);
+  if (problem.solver.nlp_solver == NlpSolver::kInteriorPoint) {
+    InteriorPointOptions ip;
+    ip.tolerance = al.tolerance;
+    ip.max_iterations = al.max_inner_iterations;
+    return SolveInteriorPoint(&penalized, ip, on_iteration);
+  }
   return SolveAugmentedLagrangian(&penalized, al, on_iteration);
 }
 
@@ -306,6 +314,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
 
   s.robot = robot->Name();
   s.method = ToString(problem.method);
+  s.nlp_solver = ToString(problem.solver.nlp_solver);
   s.integrator = ToString(problem.integrator);
   s.N = vars.N();
   s.nx = vars.nx();

@@ -58,6 +58,8 @@ const char* ToString(OuterPhase phase) {
       return "optimality";
     case OuterPhase::kBarrier:
       return "barrier";
+    case OuterPhase::kInteriorPoint:
+      return "interior_point";
   }
   return "unknown";
 }

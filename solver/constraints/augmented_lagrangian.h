@@ -83,10 +83,12 @@ struct AugmentedLagrangianOptions : OuterLoopSettings {
 // How the outer loop ended (the header comment above says when each happens).
 enum class OuterLoopStatus { kConverged, kMaxIterations, kStalled, kInfeasible, kInterrupted,
                              kFailed };
-// The outer loop's phases (above).
-enum class OuterPhase { kFeasibility, kOptimality, kBarrier };
+// The outer loop's phases (above), and the iterations of the interior-point method that can
+// take its place (optimizer/interior_point.h).
+enum class OuterPhase { kFeasibility, kOptimality, kBarrier, kInteriorPoint };
 // The names solution.json and the progress lines use: "converged", "max_iterations",
-// "stalled", "infeasible", "interrupted", "failed"; "feasibility", "optimality", "barrier".
+// "stalled", "infeasible", "interrupted", "failed"; "feasibility", "optimality", "barrier",
+// "interior_point".
 const char* ToString(OuterLoopStatus status);
 const char* ToString(OuterPhase phase);
 

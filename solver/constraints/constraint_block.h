@@ -5,10 +5,23 @@
 #define DIRTREL_SOLVER_CONSTRAINTS_CONSTRAINT_BLOCK_H_
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+namespace ceres {
+class CostFunction;
+}
+
 namespace dirtrel {
+
+// A residual block as it was given, before any penalty reshapes it: its cost function (c, g or
+// r_cost, with derivatives) and the parameter blocks it reads. Solvers that keep their own
+// multipliers (interior_point.h) evaluate these.
+struct RawBlock {
+  std::shared_ptr<const ceres::CostFunction> function;
+  std::vector<double*> parameters;
+};
 
 enum class ConstraintKind { kEquality, kInequality };
 
@@ -26,6 +39,7 @@ struct ConstraintBlock {
   // out of the list they act on).
   bool projected = false;
   std::function<bool(double* values)> evaluate;  // c or g, `size` values
+  RawBlock raw;                                  // the same, with derivatives
 };
 
 }  // namespace dirtrel

@@ -37,7 +37,7 @@ ceres::ResidualBlockId PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunc
   std::shared_ptr<const ceres::CostFunction> raw(std::move(cost));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   costs_.push_back({std::move(label), std::move(group), raw->num_residuals(),
-                    RawEvaluator(raw, blocks)});
+                    RawEvaluator(raw, blocks), RawBlock{counted, blocks}});
   costs_.back().id = problem_->AddResidualBlock(
       std::make_unique<CostTermResidual>(counted, state_).release(), nullptr, blocks);
   return costs_.back().id;
@@ -47,7 +47,7 @@ ceres::ResidualBlockId PenalizedProblem::AddEquality(std::unique_ptr<ceres::Cost
                                    std::vector<double*> blocks, std::string label) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
-  auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kEquality);
+  auto block = NewBlock(raw, counted, blocks, std::move(label), ConstraintKind::kEquality);
   constraint_ids_.push_back(problem_->AddResidualBlock(
       std::make_unique<EqualityPenaltyResidual>(counted, block).release(), nullptr, blocks));
   return constraint_ids_.back();
@@ -58,7 +58,7 @@ ceres::ResidualBlockId PenalizedProblem::AddInequality(std::unique_ptr<ceres::Co
                                      std::vector<double> delta) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
-  auto block = NewBlock(raw, blocks, std::move(label), ConstraintKind::kInequality);
+  auto block = NewBlock(raw, counted, blocks, std::move(label), ConstraintKind::kInequality);
   block->delta = delta.empty() ? std::vector<double>(block->size, 1.0) : std::move(delta);
   constraint_ids_.push_back(problem_->AddResidualBlock(
       std::make_unique<InequalityResidual>(counted, block, state_).release(), nullptr, blocks));
@@ -66,7 +66,8 @@ ceres::ResidualBlockId PenalizedProblem::AddInequality(std::unique_ptr<ceres::Co
 }
 
 std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(
-    std::shared_ptr<const ceres::CostFunction> raw, const std::vector<double*>& blocks,
+    std::shared_ptr<const ceres::CostFunction> raw,
+    std::shared_ptr<const ceres::CostFunction> counted, const std::vector<double*>& blocks,
     std::string label, ConstraintKind kind) {
   auto block = std::make_shared<ConstraintBlock>();
   block->label = std::move(label);
@@ -74,6 +75,7 @@ std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(
   block->size = raw->num_residuals();
   block->lambda.assign(block->size, 0.0);
   block->evaluate = RawEvaluator(std::move(raw), blocks);
+  block->raw = RawBlock{std::move(counted), blocks};
   constraints_.push_back(block);
   penalized_.push_back(block);
   return block;

@@ -142,6 +142,13 @@ class PenalizedProblem {
   int NumConstraintBlocks() const { return int(constraints_.size()); }
   // Constraint block k (0 <= k < NumConstraintBlocks()), in the order they were added.
   const ConstraintBlock& constraint_block(int k) const { return *constraints_.at(size_t(k)); }
+  ConstraintBlock& constraint_block(int k) { return *constraints_.at(size_t(k)); }
+  // Cost term k (0 <= k < NumCostTerms()), in the order they were added: its label, group and
+  // raw residual r_cost (the objective is 1/2 |r_cost|^2).
+  int NumCostTerms() const { return int(costs_.size()); }
+  const std::string& cost_label(int k) const { return costs_.at(size_t(k)).label; }
+  const std::string& cost_group(int k) const { return costs_.at(size_t(k)).group; }
+  const RawBlock& cost_raw(int k) const { return costs_.at(size_t(k)).raw; }
 
  private:
   struct CostTerm {
@@ -149,10 +156,13 @@ class PenalizedProblem {
     std::string group;
     int size;
     std::function<bool(double*)> evaluate;
+    RawBlock raw;  // the counting cost function and its parameter blocks
     ceres::ResidualBlockId id = nullptr;
   };
 
+  // `counted`: `raw` wrapped to record failed evaluations (evaluation_failures.h).
   std::shared_ptr<ConstraintBlock> NewBlock(std::shared_ptr<const ceres::CostFunction> raw,
+                                            std::shared_ptr<const ceres::CostFunction> counted,
                                             const std::vector<double*>& blocks,
                                             std::string label, ConstraintKind kind);
 

@@ -542,7 +542,7 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
       {"tolerance", "max_outer_iterations", "max_inner_iterations", "threads", "initial_rho",
        "rho_growth", "max_rho", "inequality_method", "barrier_mu", "barrier_delta",
        "dirtrel_initial_rho", "per_block_penalty", "analytic_lifted_jacobians",
-       "dirtrel_inner_solver", "formulation"},
+       "dirtrel_inner_solver", "formulation", "nlp_solver"},
       "{tolerance: 1.0e-6}");
   const auto number = [&](const char* key, double* out) {
     if (section.Has(key)) *out = reader->Number(section.Get(key), section.Field(key));
@@ -582,6 +582,11 @@ void ParseSolverSettings(Reader* reader, const YAML::Node& node, SolverSettings*
     settings->formulation =
         ParseName<Formulation>(reader, section.Get("formulation"), section.Field("formulation"),
                                &ParseFormulation, FormulationNames());
+  }
+  if (section.Has("nlp_solver")) {
+    settings->nlp_solver =
+        ParseName<NlpSolver>(reader, section.Get("nlp_solver"), section.Field("nlp_solver"),
+                             &ParseNlpSolver, NlpSolverNames());
   }
 }
 

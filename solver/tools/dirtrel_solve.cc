@@ -61,6 +61,11 @@ DEFINE_string(formulation, "",
               "and S as decision variables with defect constraints; --inner_solver applies) or "
               "auto (picks one by the problem's size). Default: the problem file's "
               "solver.formulation, else auto.");
+DEFINE_string(nlp_solver, "",
+              "DIRTRAN's NLP solver (DIRTRAN runs and DIRTREL's warm start): "
+              "augmented_lagrangian (the outer loop around a least-squares inner solver) or "
+              "interior_point (primal-dual, with the exact Hessian of the Lagrangian). Default: "
+              "the problem file's solver.nlp_solver, else augmented_lagrangian.");
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
               "Jet-derived linearisation) or autodiff (DynamicAutoDiffCostFunction throughout).");
@@ -140,6 +145,11 @@ void ApplyFlags(dirtrel::Problem* p) {
       !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {
     throw InputError("--formulation=" + FLAGS_formulation + ": use one of " +
                      dirtrel::Join(dirtrel::FormulationNames()));
+  }
+  if (!FLAGS_nlp_solver.empty() &&
+      !dirtrel::ParseNlpSolver(FLAGS_nlp_solver, &p->solver.nlp_solver)) {
+    throw InputError("--nlp_solver=" + FLAGS_nlp_solver + ": use one of " +
+                     dirtrel::Join(dirtrel::NlpSolverNames()));
   }
   if (FlagGiven("tolerance")) {
     if (!std::isfinite(FLAGS_tolerance) || !(FLAGS_tolerance > 0.0)) {

@@ -1,0 +1,377 @@
+#include "solver/optimizer/interior_point.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/SparseCholesky>
+
+#include "solver/constraints/kkt_residual.h"
+#include "solver/interrupt.h"
+#include "solver/optimizer/nlp_blocks.h"
+#include "solver/optimizer/symmetric_block_assembly.h"
+
+namespace dirtrel {
+namespace {
+
+using Kind = NlpBlocks::Kind;
+using Eigen::VectorXd;
+
+// The constraint violation max(|c|_inf, max(0, -g)) at the last evaluation, and the label of
+// the block that has it.
+double Violation(const NlpBlocks& nlp, std::string* worst) {
+  double v = 0.0;
+  for (const NlpBlocks::Block& b : nlp.blocks()) {
+    double here = 0.0;
+    if (b.kind == Kind::kEquality) here = b.value.lpNorm<Eigen::Infinity>();
+    if (b.kind == Kind::kInequality) here = std::max(0.0, -b.value.minCoeff());
+    if (here > v) {
+      v = here;
+      if (worst) *worst = b.label;
+    }
+  }
+  return v;
+}
+
+// The largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v (v > 0).
+double FractionToBoundary(const VectorXd& v, const VectorXd& dv, double tau) {
+  double alpha = 1.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (dv[i] < 0.0) alpha = std::min(alpha, -tau * v[i] / dv[i]);
+  }
+  return alpha;
+}
+
+// The barrier objective phi = f - mu sum log s and the infeasibility theta = |c|_1 +
+// |g - s|_1, at the last evaluation.
+double BarrierObjective(const NlpBlocks& nlp, const VectorXd& s, double mu) {
+  return nlp.Objective() - mu * s.array().log().sum();
+}
+double Infeasibility(const NlpBlocks& nlp, const VectorXd& s) {
+  return nlp.Equalities().lpNorm<1>() + (nlp.Inequalities() - s).lpNorm<1>();
+}
+
+// J_b v over each block of `kind`, stacked by that kind's rows.
+VectorXd Times(const NlpBlocks& nlp, Kind kind, int rows, const VectorXd& v) {
+  VectorXd out(rows);
+  for (const NlpBlocks::Block& b : nlp.blocks()) {
+    if (b.kind != kind) continue;
+    VectorXd local(Eigen::Index(b.columns.size()));
+    for (size_t j = 0; j < b.columns.size(); ++j) local[Eigen::Index(j)] = v[b.columns[j]];
+    out.segment(b.first_row, b.rows) = b.jacobian * local;
+  }
+  return out;
+}
+
+struct KktError {
+  double stationarity = 0.0, feasibility = 0.0, complementarity = 0.0;  // the last at mu
+  double scale = 1.0;
+  double max() const { return std::max({stationarity, feasibility, complementarity}); }
+};
+
+// IPOPT's scaled error of the barrier problem with parameter mu (mu = 0: the NLP's).
+KktError Error(const NlpBlocks& nlp, const VectorXd& s, const VectorXd& lambda,
+               const VectorXd& y, double mu) {
+  constexpr double kSmax = 100.0;
+  const VectorXd grad = nlp.Gradient() + nlp.EqualityTransposeTimes(lambda) -
+                        nlp.InequalityTransposeTimes(y);
+  KktError e;
+  const double m = double(lambda.size() + y.size());
+  const double multipliers = lambda.lpNorm<1>() + y.lpNorm<1>();
+  e.scale = m > 0 ? std::max(kSmax, multipliers / m) / kSmax : 1.0;
+  const double slack_scale = y.size() > 0 ? std::max(kSmax, y.lpNorm<1>() / double(y.size())) / kSmax : 1.0;
+  e.stationarity = grad.size() ? grad.lpNorm<Eigen::Infinity>() / e.scale : 0.0;
+  const VectorXd c = nlp.Equalities(), r = nlp.Inequalities() - s;
+  e.feasibility = std::max(c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0,
+                           r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0);
+  e.complementarity =
+      y.size() ? (s.cwiseProduct(y).array() - mu).abs().maxCoeff() / slack_scale : 0.0;
+  return e;
+}
+
+}  // namespace
+
+AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
+                                             const InteriorPointOptions& options,
+                                             const OuterIterationCallback& on_iteration) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  AugmentedLagrangianResult result;
+  NlpBlocks nlp(problem);
+  const int n = nlp.num_variables(), me = nlp.num_equalities(), mi = nlp.num_inequalities();
+
+  std::string failed;
+  if (!nlp.Evaluate(true, &failed)) {
+    result.status = OuterLoopStatus::kFailed;
+    result.failure = "could not evaluate " + failed + " at the initial guess";
+    result.violation = problem->Violation();
+    return result;
+  }
+
+  std::vector<std::vector<int>> sets;
+  for (const NlpBlocks::Block& b : nlp.blocks()) sets.push_back(b.columns);
+  SymmetricBlockAssembly assembly(n, sets);
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
+  bool analysed = false;
+
+  double mu = options.mu_initial;
+  VectorXd z = nlp.Gather();
+  VectorXd g = nlp.Inequalities();
+  // Slacks pushed inside (IPOPT's kappa_1 = 1e-2), duals on the central path.
+  VectorXd s = g.unaryExpr([](double v) { return std::max(v, 1e-2 * std::max(1.0, std::abs(v))); });
+  VectorXd y = mu * s.cwiseInverse();
+  VectorXd lambda = VectorXd::Zero(me);
+  // The filter of (theta, phi) pairs of the current barrier problem, and theta's bounds.
+  std::vector<std::pair<double, double>> filter;
+  double filter_mu = -1.0, theta_max = -1.0, theta_min = 0.0;
+  double delta_w_last = 0.0;
+  const double mu_min = std::min(options.tolerance, options.optimality_tolerance) / 10.0;
+
+  VectorXd best_z = z;
+  double best_violation = std::numeric_limits<double>::infinity();
+  double best_objective = best_violation;
+  int failed_searches = 0;
+
+  for (int iteration = 1;; ++iteration) {
+    std::string worst;
+    const double violation = Violation(nlp, &worst);
+    const double objective = nlp.Objective();
+    if (AtLeastAsGood(violation, objective, best_violation, best_objective, options.tolerance)) {
+      best_violation = violation;
+      best_objective = objective;
+      best_z = z;
+    }
+    const KktError e0 = Error(nlp, s, lambda, y, 0.0);
+    if (violation <= options.tolerance &&
+        std::max(e0.stationarity, e0.complementarity) <= options.optimality_tolerance) {
+      result.converged = true;
+      result.status = OuterLoopStatus::kConverged;
+      break;
+    }
+    if (iteration > options.max_iterations) {
+      result.status = OuterLoopStatus::kMaxIterations;
+      break;
+    }
+    if (StopRequested()) {
+      result.status = OuterLoopStatus::kInterrupted;
+      break;
+    }
+    // The barrier parameter falls while its problem is solved to 10 mu (several times in one
+    // iteration if the error allows).
+    while (mu > mu_min && Error(nlp, s, lambda, y, mu).max() <= 10.0 * mu) {
+      mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
+    }
+
+    // The eliminated Newton matrix, block by block.
+    const VectorXd sigma = y.cwiseQuotient(s);
+    assembly.SetZero();
+    bool hessian_ok = true;
+    for (size_t k = 0; k < nlp.blocks().size() && hessian_ok; ++k) {
+      const NlpBlocks::Block& b = nlp.blocks()[k];
+      if (b.columns.empty()) continue;
+      Eigen::MatrixXd h;
+      VectorXd w;
+      Eigen::MatrixXd gram;
+      if (b.kind == Kind::kCost) {
+        w = b.value;
+        gram = b.jacobian.transpose() * b.jacobian;
+      } else if (b.kind == Kind::kEquality) {
+        w = lambda.segment(b.first_row, b.rows);
+        gram = b.jacobian.transpose() * b.jacobian / options.delta_c;
+      } else {
+        w = -y.segment(b.first_row, b.rows);
+        gram = b.jacobian.transpose() * sigma.segment(b.first_row, b.rows).asDiagonal() *
+               b.jacobian;
+      }
+      if (w.lpNorm<Eigen::Infinity>() > 0.0) {
+        hessian_ok = nlp.BlockHessian(int(k), w, &h);
+        gram += h;
+      }
+      assembly.Add(int(k), gram);
+    }
+    if (!hessian_ok) {
+      result.status = OuterLoopStatus::kFailed;
+      result.failure = "could not evaluate the Hessian of a block near the current iterate";
+      break;
+    }
+    const VectorXd c = nlp.Equalities();
+    g = nlp.Inequalities();
+    const VectorXd rhs = -nlp.Gradient() -
+                         nlp.InequalityTransposeTimes(sigma.cwiseProduct(g - s) -
+                                                      mu * s.cwiseInverse()) -
+                         nlp.EqualityTransposeTimes(c) / options.delta_c;
+    // Inertia correction: the smallest delta_w (0, else from a third of the last one up by
+    // factors of 8) for which the matrix is positive definite.
+    double delta_w = 0.0;
+    bool factored = false;
+    Eigen::SparseMatrix<double> matrix;
+    for (int attempt = 0; attempt < 60; ++attempt) {
+      matrix = assembly.matrix();
+      if (delta_w > 0.0) {
+        for (int j = 0; j < n; ++j) matrix.coeffRef(j, j) += delta_w;
+      }
+      if (!analysed) {
+        cholesky.analyzePattern(matrix);
+        analysed = true;
+      }
+      cholesky.factorize(matrix);
+      ++result.inner_iterations;
+      if (cholesky.info() == Eigen::Success) {
+        factored = true;
+        break;
+      }
+      delta_w = delta_w == 0.0 ? (delta_w_last == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last / 3))
+                               : 8.0 * delta_w;
+    }
+    if (!factored) {
+      result.status = OuterLoopStatus::kFailed;
+      result.failure = "the Newton matrix stayed indefinite after inertia correction";
+      break;
+    }
+    if (delta_w > 0.0) delta_w_last = delta_w;
+    const VectorXd dz = cholesky.solve(rhs);
+    const VectorXd lambda_plus =
+        (Times(nlp, Kind::kEquality, me, dz) + c) / options.delta_c;
+    const VectorXd ds = Times(nlp, Kind::kInequality, mi, dz) + g - s;
+    const VectorXd dy = mu * s.cwiseInverse() - y - sigma.cwiseProduct(ds);
+
+    const double tau = std::max(0.99, 1.0 - mu);
+    const double alpha_y = FractionToBoundary(y, dy, tau);
+    const VectorXd grad_f = nlp.Gradient();
+    const double theta = Infeasibility(nlp, s);
+    const double phi = BarrierObjective(nlp, s, mu);
+    const double slope = grad_f.dot(dz) - mu * ds.cwiseQuotient(s).sum();
+    if (theta_max < 0.0) {
+      theta_max = 1e4 * std::max(1.0, theta);
+      theta_min = 1e-4 * std::max(1.0, theta);
+    }
+    if (mu != filter_mu) {  // a new barrier problem: a new filter
+      filter.clear();
+      filter_mu = mu;
+    }
+    // Filter line search (Wachter & Biegler, section 2.3): a trial point is acceptable if the
+    // filter allows it and it reduces the infeasibility theta or the barrier objective phi
+    // enough; near feasibility, along a descent direction, phi must meet Armijo's condition
+    // instead (an "f-type" step, which leaves the filter as it is).
+    auto acceptable = [&](double theta_t, double phi_t, double alpha, bool* f_type) {
+      if (!std::isfinite(phi_t) || theta_t > theta_max) return false;
+      for (const auto& [theta_j, phi_j] : filter) {
+        if (theta_t >= theta_j && phi_t >= phi_j) return false;
+      }
+      *f_type = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta, 1.1) &&
+                theta <= theta_min;
+      if (*f_type) return phi_t <= phi + 1e-4 * alpha * slope;
+      return theta_t <= (1.0 - 1e-5) * theta || phi_t <= phi - 1e-5 * theta;
+    };
+    // Tries z + alpha step_z, s + alpha step_s.
+    auto try_step = [&](const VectorXd& step_z, const VectorXd& step_s, double alpha,
+                        bool* f_type, double* theta_t) {
+      nlp.Scatter(z + alpha * step_z);
+      const VectorXd s_trial = s + alpha * step_s;
+      if (!nlp.Evaluate(false, nullptr)) return false;
+      *theta_t = Infeasibility(nlp, s_trial);
+      return acceptable(*theta_t, BarrierObjective(nlp, s_trial, mu), alpha, f_type);
+    };
+    double alpha = FractionToBoundary(s, ds, tau);
+    VectorXd step_z = dz, step_s = ds;
+    bool accepted = false, f_type = false;
+    int trials = 0;
+    for (; trials < options.max_backtracks && !accepted; ++trials) {
+      double theta_t = 0.0;
+      if (try_step(dz, ds, alpha, &f_type, &theta_t)) {
+        accepted = true;
+        break;
+      }
+      if (trials == 0 && theta_t >= theta) {
+        // Second-order correction: the same matrix, with the constraint values at the trial
+        // point (c_soc = alpha c + c(z + alpha dz)), corrects the step for the constraints'
+        // curvature (the Maratos effect) before the step is cut.
+        const VectorXd c_soc = alpha * c + nlp.Equalities();
+        const VectorXd r_soc = alpha * (g - s) + (nlp.Inequalities() - (s + alpha * ds));
+        const VectorXd rhs_soc =
+            -grad_f -
+            nlp.InequalityTransposeTimes(sigma.cwiseProduct(r_soc) - mu * s.cwiseInverse()) -
+            nlp.EqualityTransposeTimes(c_soc) / options.delta_c;
+        const VectorXd dz_soc = cholesky.solve(rhs_soc);
+        const VectorXd ds_soc = Times(nlp, Kind::kInequality, mi, dz_soc) + r_soc;
+        const double alpha_soc = FractionToBoundary(s, ds_soc, tau);
+        if (try_step(dz_soc, ds_soc, alpha_soc, &f_type, &theta_t)) {
+          step_z = dz_soc;
+          step_s = ds_soc;
+          alpha = alpha_soc;
+          accepted = true;
+          ++trials;
+          break;
+        }
+      }
+      alpha *= 0.5;
+    }
+    if (!accepted) {
+      // No acceptable point along the step: take the shortest one tried, and give up after a
+      // few such iterations in a row.
+      ++failed_searches;
+      alpha *= 2.0;
+    } else {
+      failed_searches = 0;
+    }
+    if (!accepted || !f_type) {
+      filter.emplace_back((1.0 - 1e-5) * theta, phi - 1e-5 * theta);
+    }
+    z += alpha * step_z;
+    s += alpha * step_s;
+    lambda += alpha * (lambda_plus - lambda);
+    y += alpha_y * dy;
+    // Keep y within a factor 1e10 of the central path (IPOPT's kappa_Sigma).
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+      y[i] = std::clamp(y[i], mu / (1e10 * s[i]), 1e10 * mu / s[i]);
+    }
+    nlp.Scatter(z);
+    if (!nlp.Evaluate(true, &failed)) {
+      result.status = OuterLoopStatus::kFailed;
+      result.failure = "could not evaluate " + failed + " at an accepted iterate";
+      break;
+    }
+    result.outer_iterations = iteration;
+
+    OuterIterationRecord rec;
+    rec.iteration = iteration;
+    rec.phase = ToString(OuterPhase::kInteriorPoint);
+    rec.cost = nlp.Objective();
+    rec.max_violation = Violation(nlp, &rec.worst);
+    rec.rho = mu;
+    rec.inner_iterations = trials + 1;
+    rec.step_norm = alpha * (step_z.size() ? step_z.lpNorm<Eigen::Infinity>() : 0.0);
+    rec.seconds = elapsed();
+    rec.stationarity = Error(nlp, s, lambda, y, 0.0).stationarity;
+    result.history.push_back(rec);
+    if (on_iteration) on_iteration(rec);
+    if (failed_searches >= 5) {
+      result.status = OuterLoopStatus::kStalled;
+      break;
+    }
+  }
+
+  if (!result.converged) {
+    nlp.Scatter(best_z);
+  }
+  // The multipliers into the constraint blocks (the last iterate's; the best one's otherwise).
+  for (const NlpBlocks::Block& b : nlp.blocks()) {
+    if (b.kind == Kind::kCost) continue;
+    ConstraintBlock& block = problem->constraint_block(b.constraint);
+    const VectorXd& v = b.kind == Kind::kEquality ? lambda : y;
+    for (int i = 0; i < b.rows; ++i) block.lambda[size_t(i)] = v[b.first_row + i];
+  }
+  result.seconds = elapsed();
+  result.violation = problem->Violation();
+  result.objective = problem->Objective();
+  result.failed_evaluations = problem->failures().count();
+  result.last_failed_evaluation = problem->failures().Last();
+  result.kkt = MeasureKktResidual(problem, result.violation);
+  return result;
+}
+
+}  // namespace dirtrel

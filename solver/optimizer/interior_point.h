@@ -1,0 +1,62 @@
+// A primal-dual interior-point method for the nonlinear program a PenalizedProblem stands for
+// (nlp_blocks.h):
+//
+//     min_z f(z)   subject to   c(z) = 0,   g(z) - s = 0,   s >= 0,
+//
+// with slacks s for the inequalities and the barrier -mu sum log s (Wachter & Biegler, "On the
+// implementation of an interior-point filter line-search algorithm", Math. Prog. 2006; Nocedal
+// & Wright, ch. 19). Multipliers: lambda for c (Lagrangian f + lambda' c) and y >= 0 for g, so
+// that a KKT point has grad f + J_c' lambda - J_g' y = 0 and s_i y_i = 0.
+//
+// Each iteration takes the Newton step on the barrier problem's KKT conditions. With
+// Sigma = diag(y / s), eliminating ds and dy leaves
+//     [ W + J_g' Sigma J_g + delta_w I    J_c'       ] [ dz       ]   [ -grad f - J_g' (Sigma (g - s) - mu / s) ]
+//     [ J_c                               -delta_c I ] [ lambda+ ] = [ -c                                       ]
+// and eliminating lambda+ = (J_c dz + c) / delta_c leaves one sparse symmetric matrix,
+//     W + J_g' Sigma J_g + J_c' J_c / delta_c + delta_w I,
+// which is positive definite exactly when the KKT matrix has the inertia of a descent step
+// (n positive, m negative eigenvalues): a failed Cholesky raises delta_w (inertia correction).
+// W is the Hessian of the Lagrangian, block by block: each cost term's exact Hessian
+// J'J + sum r_i grad^2 r_i, plus lambda_b' c_b's and -y_b' g_b's second derivatives, all from
+// central differences of the blocks' exact Jacobians (NlpBlocks::BlockHessian).
+// Then ds = J_g dz + g - s and dy = mu / s - y - Sigma ds; the step is cut to keep s and y
+// inside by the fraction tau = max(0.99, 1 - mu), and backtracked on the l1 merit function
+//     phi(z, s) = f - mu sum log s + nu (|c|_1 + |g - s|_1),   nu > |(lambda+, y+)|_inf,
+// for which the step is a descent direction. mu falls (to min(0.2 mu, mu^1.5)) each time the
+// barrier problem's KKT error is below 10 mu.
+//
+// Converged: the constraint violation max(|c|_inf, max(0, -g)) at or below `tolerance` and the
+// scaled KKT error (stationarity |grad L|_inf / s_d with IPOPT's s_d, and complementarity
+// |s y|_inf) at or below `optimality_tolerance`. The multipliers are written into the problem's
+// constraint blocks at the end (ConstraintBlock::lambda), so MeasureKktResidual reads them.
+#ifndef DIRTREL_SOLVER_OPTIMIZER_INTERIOR_POINT_H_
+#define DIRTREL_SOLVER_OPTIMIZER_INTERIOR_POINT_H_
+
+#include "solver/constraints/augmented_lagrangian.h"
+#include "solver/constraints/penalized_problem.h"
+
+namespace dirtrel {
+
+struct InteriorPointOptions {
+  double tolerance = 1e-6;             // constraint violation
+  double optimality_tolerance = 1e-6;  // scaled stationarity and complementarity
+  int max_iterations = 500;
+  double mu_initial = 0.1;
+  // The equality rows' quasi-definite regularisation; lambda+ carries an O(delta_c) error.
+  double delta_c = 1e-9;
+  // Line search: backtracking steps (halving) before the iteration counts as a failed search.
+  int max_backtracks = 40;
+};
+
+// On the problem's current parameter values (the start), in place. The best iterate (lowest
+// violation, then objective) is left in the parameter blocks if the solve does not converge.
+// result.outer_iterations counts interior-point iterations, result.inner_iterations the
+// factorisations (inertia corrections included); each iteration is reported through
+// `on_iteration` with phase "interior_point" and rho = mu.
+AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
+                                             const InteriorPointOptions& options,
+                                             const OuterIterationCallback& on_iteration);
+
+}  // namespace dirtrel
+
+#endif  // DIRTREL_SOLVER_OPTIMIZER_INTERIOR_POINT_H_

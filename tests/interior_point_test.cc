@@ -1,9 +1,9 @@
 // The interior-point method (solver/optimizer/interior_point.h), its blocks
 // (solver/optimizer/nlp_blocks.h) and its matrix assembly
 // (solver/optimizer/symmetric_block_assembly.h), on problems whose answers are known by hand.
-#include "solver/optimizer/interior_point.h"
-
 #include <cmath>
+#include <cstdlib>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/constraints/kkt_residual.h"
+#include "solver/optimizer/interior_point.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
 #include "solver/prepare_problem.h"
@@ -55,10 +56,10 @@ struct SmallNlp {
   double x[2] = {-1.0, 3.0};
   PenalizedProblem pp;
   SmallNlp() {
-    pp.AddCost(std::make_unique<ceres::AutoDiffCostFunction<Distance, 2, 2>>(new Distance),
-               {x}, "distance");
-    pp.AddEquality(std::make_unique<ceres::AutoDiffCostFunction<Parabola, 1, 2>>(new Parabola),
-                   {x}, "parabola");
+    pp.AddCost(std::make_unique<ceres::AutoDiffCostFunction<Distance, 2, 2>>(new Distance), {x},
+               "distance");
+    pp.AddEquality(std::make_unique<ceres::AutoDiffCostFunction<Parabola, 1, 2>>(new Parabola), {x},
+                   "parabola");
     pp.AddInequality(
         std::make_unique<ceres::AutoDiffCostFunction<UpperBound, 1, 2>>(new UpperBound), {x},
         "upper bound");
@@ -84,9 +85,11 @@ TEST(InteriorPoint, SolvesASmallNlpWithCurvedEqualityAndActiveBound) {
   EXPECT_NEAR(r.objective, 2.25 + 0.0625, kSolved);
   // Newton with the exact Hessian: a handful of iterations, not hundreds.
   EXPECT_LE(r.outer_iterations, 30);
-  // The independent measure reads the multipliers the solver wrote back.
+  // The augmented Lagrangian's own measure reads the multipliers the solver wrote back; with
+  // every multiplier far from 0 its estimate max(0, y - rho g) is y to within rho 1e-9.
+  EXPECT_LE(MeasureKktResidual(&nlp.pp).stationarity, 1e-6);
   ASSERT_TRUE(r.kkt.measured);
-  EXPECT_LE(r.kkt.stationarity, 1e-6);
+  EXPECT_LE(r.kkt.stationarity, 1e-9);
 }
 
 TEST(InteriorPoint, StopsAtTheIterationBudgetWithTheBestIterate) {
@@ -157,6 +160,112 @@ TEST(InteriorPoint, PendulumMinimumTime) {
   EXPECT_NEAR(vars.h() * (vars.N() - 1), 1.6046, 1e-4);
   EXPECT_LE(r.violation.max(), 1e-6);
   EXPECT_LE(r.outer_iterations, 100);
+  // The multipliers written back make the Lagrangian's gradient vanish.
+  NlpBlocks blocks(&pp);
+  ASSERT_TRUE(blocks.Evaluate(true, nullptr));
+  Eigen::VectorXd lambda(blocks.num_equalities()), y(blocks.num_inequalities());
+  for (const NlpBlocks::Block& b : blocks.blocks()) {
+    if (b.kind == NlpBlocks::Kind::kCost) continue;
+    for (int i = 0; i < b.rows; ++i) {
+      (b.kind == NlpBlocks::Kind::kEquality ? lambda : y)[b.first_row + i] =
+          pp.constraint_block(b.constraint).lambda[size_t(i)];
+    }
+  }
+  const Eigen::VectorXd grad = blocks.Gradient() + blocks.EqualityTransposeTimes(lambda) -
+                               blocks.InequalityTransposeTimes(y);
+  // The solver's own criterion: 1e-6 scaled by s_d (>= 1).
+  ASSERT_TRUE(r.kkt.measured);
+  EXPECT_LE(r.kkt.stationarity, 1e-6);
+  EXPECT_LE(grad.lpNorm<Eigen::Infinity>(), 1e-6 * r.kkt.multiplier_scale);
+}
+
+// The Hessian of w' r_b that the method assembles (central differences of the exact Jacobian),
+// against second differences of the values alone: an independent path through the same block.
+// Over every DIRTRAN residual type of the shipped problems (dynamics defects of every robot
+// plugin, boundary states, input, state and duration bounds, obstacles, running and
+// minimum-time costs), at the linear initial guess, with a random w.
+class LagrangianHessian : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LagrangianHessian, MatchesSecondDifferencesOfTheValues) {
+  PreparedProblem p =
+      PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/" + GetParam());
+  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
+  PenalizedProblem pp;
+  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
+  NlpBlocks blocks(&pp);
+  ASSERT_TRUE(blocks.Evaluate(true, nullptr));
+  std::srand(7);
+  std::map<std::string, int> checked;  // one block of each kind of label
+  for (size_t k = 0; k < blocks.blocks().size(); ++k) {
+    const NlpBlocks::Block& b = blocks.blocks()[k];
+    const std::string kind = b.label.substr(0, b.label.find(','));
+    if (checked.count(kind) || b.columns.empty()) continue;
+    checked[kind] = int(k);
+    const Eigen::VectorXd w = Eigen::VectorXd::Random(b.rows);
+    Eigen::MatrixXd h;
+    ASSERT_TRUE(blocks.BlockHessian(int(k), w, &h)) << b.label;
+    std::vector<double*> entry;
+    const std::vector<int32_t>& sizes = b.raw.function->parameter_block_sizes();
+    for (size_t q = 0; q < sizes.size(); ++q) {
+      for (int j = 0; j < sizes[q]; ++j) entry.push_back(b.raw.parameters[q] + j);
+    }
+    Eigen::VectorXd r(b.rows);
+    auto phi = [&] {
+      EXPECT_TRUE(b.raw.function->Evaluate(b.raw.parameters.data(), r.data(), nullptr));
+      return w.dot(r);
+    };
+    const Eigen::Index n = h.rows();
+    Eigen::MatrixXd second(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        double* a = entry[size_t(b.local[size_t(i)])];
+        double* c = entry[size_t(b.local[size_t(j)])];
+        const double a0 = *a, c0 = *c;
+        const double ea = 1e-4 * (1.0 + std::abs(a0)), ec = 1e-4 * (1.0 + std::abs(c0));
+        double sum = 0.0;
+        for (int sa : {1, -1}) {
+          for (int sc : {1, -1}) {
+            *a = a0 + sa * ea;
+            *c = (a == c ? *a : c0) + sc * ec;
+            sum += sa * sc * phi();
+            *a = a0;
+            *c = c0;
+          }
+        }
+        second(i, j) = sum / (4.0 * ea * ec);
+      }
+    }
+    // Second differences with steps 1e-4: truncation about 1e-8 times the fourth derivatives,
+    // rounding about 1e-16 |w' r| / 1e-8; the blocks here have |w' r| up to about 1e3.
+    const double scale = std::max(1.0, h.lpNorm<Eigen::Infinity>());
+    EXPECT_LE((h - second).lpNorm<Eigen::Infinity>(), 1e-4 * scale)
+        << GetParam() << ": " << b.label << "\nassembled\n"
+        << h << "\nsecond differences\n"
+        << second;
+  }
+  EXPECT_GE(checked.size(), 3u) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedProblems, LagrangianHessian,
+                         ::testing::Values("pendulum.yaml", "cartpole.yaml", "obstacle.yaml",
+                                           "double_integrator.yaml", "quadrotor_forest.yaml",
+                                           "two_link_swing.yaml"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
+
+// The target: the pendulum at N = 401 reaches IPOPT's optimum, T = 1.6040 s (also the
+// N = 101 value), within 1e-3 relative, from the problem file's initial guess.
+TEST(InteriorPoint, PendulumAtN401ReachesTheOptimum) {
+  PreparedProblem p =
+      PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml");
+  p.problem.knots = 401;
+  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
+  PenalizedProblem pp;
+  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
+  const AugmentedLagrangianResult r = SolveInteriorPoint(&pp, InteriorPointOptions(), nullptr);
+  ASSERT_TRUE(r.converged) << r.StatusText();
+  EXPECT_NEAR(vars.h() * (vars.N() - 1), 1.6040, 1.6040e-3);
 }
 
 }  // namespace

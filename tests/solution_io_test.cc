@@ -124,6 +124,7 @@ Solution MakeSolution() {
   s.inner_solver_stages = {"ceres", "projected"};
   s.formulation = "reduced";
   s.formulation_requested = "auto";
+  s.nlp_solver = "interior_point";
   for (int i = 0; i < 2; ++i) {
     OuterIterationRecord r;
     r.iteration = i;
@@ -233,6 +234,7 @@ TEST_F(SolutionIoTest, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(r.inner_solver_stages, s.inner_solver_stages);
   EXPECT_EQ(r.formulation, s.formulation);
   EXPECT_EQ(r.formulation_requested, s.formulation_requested);
+  EXPECT_EQ(r.nlp_solver, s.nlp_solver);
   ASSERT_EQ(r.history.size(), s.history.size());
   for (size_t i = 0; i < s.history.size(); ++i) {
     SCOPED_TRACE("history[" + std::to_string(i) + "]");
@@ -313,6 +315,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "inner_solver",
                                           "inner_solver_stages",
                                           "formulation",
+                                          "nlp_solver",
                                           "formulation_requested",
                                           "kkt",
                                           "failed_evaluations",

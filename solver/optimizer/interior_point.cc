@@ -9,7 +9,6 @@
 
 #include <Eigen/SparseCholesky>
 
-#include "solver/constraints/kkt_residual.h"
 #include "solver/interrupt.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
@@ -73,16 +72,17 @@ struct KktError {
 };
 
 // IPOPT's scaled error of the barrier problem with parameter mu (mu = 0: the NLP's).
-KktError Error(const NlpBlocks& nlp, const VectorXd& s, const VectorXd& lambda,
-               const VectorXd& y, double mu) {
+KktError Error(const NlpBlocks& nlp, const VectorXd& s, const VectorXd& lambda, const VectorXd& y,
+               double mu) {
   constexpr double kSmax = 100.0;
-  const VectorXd grad = nlp.Gradient() + nlp.EqualityTransposeTimes(lambda) -
-                        nlp.InequalityTransposeTimes(y);
+  const VectorXd grad =
+      nlp.Gradient() + nlp.EqualityTransposeTimes(lambda) - nlp.InequalityTransposeTimes(y);
   KktError e;
   const double m = double(lambda.size() + y.size());
   const double multipliers = lambda.lpNorm<1>() + y.lpNorm<1>();
   e.scale = m > 0 ? std::max(kSmax, multipliers / m) / kSmax : 1.0;
-  const double slack_scale = y.size() > 0 ? std::max(kSmax, y.lpNorm<1>() / double(y.size())) / kSmax : 1.0;
+  const double slack_scale =
+      y.size() > 0 ? std::max(kSmax, y.lpNorm<1>() / double(y.size())) / kSmax : 1.0;
   e.stationarity = grad.size() ? grad.lpNorm<Eigen::Infinity>() / e.scale : 0.0;
   const VectorXd c = nlp.Equalities(), r = nlp.Inequalities() - s;
   e.feasibility = std::max(c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0,
@@ -131,7 +131,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   double delta_w_last = 0.0;
   const double mu_min = std::min(options.tolerance, options.optimality_tolerance) / 10.0;
 
-  VectorXd best_z = z;
+  VectorXd best_z = z, best_s = s, best_lambda = lambda, best_y = y;
   double best_violation = std::numeric_limits<double>::infinity();
   double best_objective = best_violation;
   int failed_searches = 0;
@@ -144,6 +144,9 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       best_violation = violation;
       best_objective = objective;
       best_z = z;
+      best_s = s;
+      best_lambda = lambda;
+      best_y = y;
     }
     const KktError e0 = Error(nlp, s, lambda, y, 0.0);
     if (violation <= options.tolerance &&
@@ -184,8 +187,8 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
         gram = b.jacobian.transpose() * b.jacobian / options.delta_c;
       } else {
         w = -y.segment(b.first_row, b.rows);
-        gram = b.jacobian.transpose() * sigma.segment(b.first_row, b.rows).asDiagonal() *
-               b.jacobian;
+        gram =
+            b.jacobian.transpose() * sigma.segment(b.first_row, b.rows).asDiagonal() * b.jacobian;
       }
       if (w.lpNorm<Eigen::Infinity>() > 0.0) {
         hessian_ok = nlp.BlockHessian(int(k), w, &h);
@@ -200,10 +203,10 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     const VectorXd c = nlp.Equalities();
     g = nlp.Inequalities();
-    const VectorXd rhs = -nlp.Gradient() -
-                         nlp.InequalityTransposeTimes(sigma.cwiseProduct(g - s) -
-                                                      mu * s.cwiseInverse()) -
-                         nlp.EqualityTransposeTimes(c) / options.delta_c;
+    const VectorXd rhs =
+        -nlp.Gradient() -
+        nlp.InequalityTransposeTimes(sigma.cwiseProduct(g - s) - mu * s.cwiseInverse()) -
+        nlp.EqualityTransposeTimes(c) / options.delta_c;
     // Inertia correction: the smallest delta_w (0, else from a third of the last one up by
     // factors of 8) for which the matrix is positive definite.
     double delta_w = 0.0;
@@ -234,8 +237,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     if (delta_w > 0.0) delta_w_last = delta_w;
     const VectorXd dz = cholesky.solve(rhs);
-    const VectorXd lambda_plus =
-        (Times(nlp, Kind::kEquality, me, dz) + c) / options.delta_c;
+    const VectorXd lambda_plus = (Times(nlp, Kind::kEquality, me, dz) + c) / options.delta_c;
     const VectorXd ds = Times(nlp, Kind::kInequality, mi, dz) + g - s;
     const VectorXd dy = mu * s.cwiseInverse() - y - sigma.cwiseProduct(ds);
 
@@ -262,14 +264,14 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       for (const auto& [theta_j, phi_j] : filter) {
         if (theta_t >= theta_j && phi_t >= phi_j) return false;
       }
-      *f_type = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta, 1.1) &&
-                theta <= theta_min;
+      *f_type =
+          slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta, 1.1) && theta <= theta_min;
       if (*f_type) return phi_t <= phi + 1e-4 * alpha * slope;
       return theta_t <= (1.0 - 1e-5) * theta || phi_t <= phi - 1e-5 * theta;
     };
     // Tries z + alpha step_z, s + alpha step_s.
-    auto try_step = [&](const VectorXd& step_z, const VectorXd& step_s, double alpha,
-                        bool* f_type, double* theta_t) {
+    auto try_step = [&](const VectorXd& step_z, const VectorXd& step_s, double alpha, bool* f_type,
+                        double* theta_t) {
       nlp.Scatter(z + alpha * step_z);
       const VectorXd s_trial = s + alpha * step_s;
       if (!nlp.Evaluate(false, nullptr)) return false;
@@ -356,7 +358,11 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   }
 
   if (!result.converged) {
-    nlp.Scatter(best_z);
+    z = best_z;
+    s = best_s;
+    lambda = best_lambda;
+    y = best_y;
+    nlp.Scatter(z);
   }
   // The multipliers into the constraint blocks (the last iterate's; the best one's otherwise).
   for (const NlpBlocks::Block& b : nlp.blocks()) {
@@ -370,7 +376,16 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   result.objective = problem->Objective();
   result.failed_evaluations = problem->failures().count();
   result.last_failed_evaluation = problem->failures().Last();
-  result.kkt = MeasureKktResidual(problem, result.violation);
+  // The KKT residual with this method's own multipliers (MeasureKktResidual's estimates from
+  // lambda and rho are the augmented Lagrangian's, not these).
+  if (nlp.Evaluate(true, nullptr)) {
+    const KktError e = Error(nlp, s, lambda, y, 0.0);
+    result.kkt.stationarity = e.stationarity;
+    result.kkt.complementarity = y.size() ? s.cwiseProduct(y).lpNorm<Eigen::Infinity>() : 0.0;
+    result.kkt.feasibility = result.violation.max();
+    result.kkt.multiplier_scale = e.scale;
+    result.kkt.measured = true;
+  }
   return result;
 }
 

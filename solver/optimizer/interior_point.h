@@ -10,8 +10,8 @@
 //
 // Each iteration takes the Newton step on the barrier problem's KKT conditions. With
 // Sigma = diag(y / s), eliminating ds and dy leaves
-//     [ W + J_g' Sigma J_g + delta_w I    J_c'       ] [ dz       ]   [ -grad f - J_g' (Sigma (g - s) - mu / s) ]
-//     [ J_c                               -delta_c I ] [ lambda+ ] = [ -c                                       ]
+//     [ W + J_g' Sigma J_g + delta_w I    J_c'       ] [ dz       ]   [ -grad f - J_g' (Sigma (g -
+//     s) - mu / s) ] [ J_c                               -delta_c I ] [ lambda+ ] = [ -c ]
 // and eliminating lambda+ = (J_c dz + c) / delta_c leaves one sparse symmetric matrix,
 //     W + J_g' Sigma J_g + J_c' J_c / delta_c + delta_w I,
 // which is positive definite exactly when the KKT matrix has the inertia of a descent step
@@ -28,7 +28,7 @@
 // Converged: the constraint violation max(|c|_inf, max(0, -g)) at or below `tolerance` and the
 // scaled KKT error (stationarity |grad L|_inf / s_d with IPOPT's s_d, and complementarity
 // |s y|_inf) at or below `optimality_tolerance`. The multipliers are written into the problem's
-// constraint blocks at the end (ConstraintBlock::lambda), so MeasureKktResidual reads them.
+// constraint blocks at the end (ConstraintBlock::lambda), and result.kkt is measured with them.
 #ifndef DIRTREL_SOLVER_OPTIMIZER_INTERIOR_POINT_H_
 #define DIRTREL_SOLVER_OPTIMIZER_INTERIOR_POINT_H_
 

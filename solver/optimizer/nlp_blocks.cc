@@ -63,7 +63,8 @@ NlpBlocks::NlpBlocks(PenalizedProblem* problem) {
 Eigen::VectorXd NlpBlocks::Gather() const {
   Eigen::VectorXd z(num_variables_);
   for (size_t k = 0; k < parameters_.size(); ++k) {
-    z.segment(offsets_[k], sizes_[k]) = Eigen::Map<const Eigen::VectorXd>(parameters_[k], sizes_[k]);
+    z.segment(offsets_[k], sizes_[k]) =
+        Eigen::Map<const Eigen::VectorXd>(parameters_[k], sizes_[k]);
   }
   return z;
 }
@@ -74,8 +75,7 @@ void NlpBlocks::Scatter(const Eigen::VectorXd& z) {
   }
 }
 
-bool NlpBlocks::EvaluateBlock(const Block& block, double* value,
-                              Eigen::MatrixXd* jacobian) const {
+bool NlpBlocks::EvaluateBlock(const Block& block, double* value, Eigen::MatrixXd* jacobian) const {
   const std::vector<int32_t>& sizes = block.raw.function->parameter_block_sizes();
   // Row-major Jacobians of every parameter block, constant ones included (then unused).
   std::vector<double> full;
@@ -106,8 +106,8 @@ bool NlpBlocks::EvaluateBlock(const Block& block, double* value,
     const int l = block.local[j];
     const int k = block_of[size_t(l)];
     for (int i = 0; i < block.rows; ++i) {
-      const double v = jacobians[size_t(k)][size_t(i) * size_t(sizes[size_t(k)]) +
-                                            size_t(l - start[size_t(k)])];
+      const double v =
+          jacobians[size_t(k)][size_t(i) * size_t(sizes[size_t(k)]) + size_t(l - start[size_t(k)])];
       if (!std::isfinite(v)) return false;
       (*jacobian)(i, Eigen::Index(j)) = v;
     }
@@ -165,8 +165,7 @@ Eigen::VectorXd NlpBlocks::InequalityTransposeTimes(const Eigen::VectorXd& b) co
   return TransposeTimes(Kind::kInequality, b);
 }
 
-bool NlpBlocks::BlockHessian(int index, const Eigen::VectorXd& w,
-                             Eigen::MatrixXd* hessian) const {
+bool NlpBlocks::BlockHessian(int index, const Eigen::VectorXd& w, Eigen::MatrixXd* hessian) const {
   const Block& b = blocks_.at(size_t(index));
   const Eigen::Index n = Eigen::Index(b.columns.size());
   hessian->setZero(n, n);

@@ -58,8 +58,8 @@ void SymmetricBlockAssembly::Add(int set, const Eigen::MatrixXd& block) {
   for (size_t i = 0; i < size; ++i) {
     for (size_t j = 0; j < size; ++j) {
       if (columns[i] > columns[j] || (i == j)) {
-        values[index[i * size + j]] += block(Eigen::Index(std::max(i, j)),
-                                             Eigen::Index(std::min(i, j)));
+        values[index[i * size + j]] +=
+            block(Eigen::Index(std::max(i, j)), Eigen::Index(std::min(i, j)));
       }
     }
   }

@@ -31,7 +31,7 @@ class SymmetricBlockAssembly {
  private:
   std::vector<std::vector<int>> sets_;
   std::vector<std::vector<int>> index_;  // set k: local (i, j), i >= j, at i * size + j
-  std::vector<int> diagonal_;             // value index of (j, j)
+  std::vector<int> diagonal_;            // value index of (j, j)
   Eigen::SparseMatrix<double> matrix_;
 };
 

@@ -10,8 +10,9 @@
 //
 // Each iteration takes the Newton step on the barrier problem's KKT conditions. With
 // Sigma = diag(y / s), eliminating ds and dy leaves
-//     [ W + J_g' Sigma J_g + delta_w I    J_c'       ] [ dz       ]   [ -grad f - J_g' (Sigma (g -
-//     s) - mu / s) ] [ J_c                               -delta_c I ] [ lambda+ ] = [ -c ]
+//     [ W + J_g' Sigma J_g + delta_w I   J_c'       ] [ dz      ]   [ -grad f - J_g' b ]
+//     [ J_c                              -delta_c I ] [ lambda+ ] = [ -c               ]
+// with b = Sigma (g - s) - mu / s,
 // and eliminating lambda+ = (J_c dz + c) / delta_c leaves one sparse symmetric matrix,
 //     W + J_g' Sigma J_g + J_c' J_c / delta_c + delta_w I,
 // which is positive definite exactly when the KKT matrix has the inertia of a descent step

@@ -10,8 +10,20 @@ target_include_directories(dirtrel_factorisation_cost PRIVATE ${DIRTREL_CHOLMOD_
 target_link_libraries(dirtrel_factorisation_cost PUBLIC dirtrel_solver
                       PRIVATE ${DIRTREL_CHOLMOD_LIBRARY})
 dirtrel_set_warnings(dirtrel_factorisation_cost)
-add_executable(dirtrel_benchmark dirtrel_benchmark.cc sweep_benchmark.cc)
+add_executable(dirtrel_benchmark dirtrel_benchmark.cc sweep_benchmark.cc nlp_benchmark.cc)
 target_link_libraries(dirtrel_benchmark PRIVATE dirtrel_factorisation_cost gflags)
+# IPOPT as a peer in --mode=nlp, when Debian's coinor-libipopt-dev is installed (ipopt_peer.h).
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(DIRTREL_IPOPT QUIET ipopt)
+endif()
+if(DIRTREL_IPOPT_FOUND)
+  target_sources(dirtrel_benchmark PRIVATE ipopt_peer.cc)
+  target_compile_definitions(dirtrel_benchmark PRIVATE DIRTREL_HAVE_IPOPT ${DIRTREL_IPOPT_CFLAGS_OTHER})
+  target_include_directories(dirtrel_benchmark PRIVATE ${DIRTREL_IPOPT_INCLUDE_DIRS})
+  target_link_libraries(dirtrel_benchmark PRIVATE ${DIRTREL_IPOPT_LINK_LIBRARIES})
+  message(STATUS "dirtrel_benchmark: IPOPT found, --mode=nlp runs it as a peer")
+endif()
 dirtrel_set_warnings(dirtrel_benchmark)
 
 # Closed-loop simulation of a solution on the true plant (sweeps, funnel samples, plots).

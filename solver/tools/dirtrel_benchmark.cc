@@ -15,6 +15,9 @@
 //       times, and CHOLMOD's rate on a dense matrix: the floor under an iteration's time.
 //   dirtrel_benchmark --mode=sweep
 //       the reduced formulation's sweeps against N and nx (sweep_benchmark.h).
+//   dirtrel_benchmark --mode=nlp --cases=data/problems/pendulum.yaml@51,...
+//       DIRTRAN's NLP solvers side by side: the augmented Lagrangian, the interior point and,
+//       when built with IPOPT, IPOPT (nlp_benchmark.h).
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -40,12 +43,13 @@
 #include "solver/residuals/robust_state_bound_residual.h"
 #include "solver/solve.h"
 #include "solver/tools/factorisation_cost.h"
+#include "solver/tools/nlp_benchmark.h"
 #include "solver/tools/sweep_benchmark.h"
 #include "solver/tools/tool_main.h"
 #include "solver/transcription/dirtrel_transcription.h"
 #include "solver/transcription/transcription.h"
 
-DEFINE_string(mode, "iteration", "stride, iteration, floor or sweep");
+DEFINE_string(mode, "iteration", "stride, iteration, floor, sweep or nlp");
 DEFINE_string(problem, "data/problems/linear12.yaml", "problem file (iteration mode)");
 DEFINE_int32(knots, 0, "override the problem's N (iteration mode)");
 DEFINE_int32(iterations, 20, "LM iterations to time (iteration mode)");
@@ -54,7 +58,9 @@ DEFINE_string(linear_solver, "cholmod",
               "eigen (the same on Eigen's sparse Cholesky) or schur (SPARSE_SCHUR eliminating "
               "every other P_i)");
 DEFINE_string(cases, "data/problems/pendulum.yaml@51",
-              "floor mode: comma-separated problem@N, each measured on its DIRTRAN solution");
+              "floor and nlp modes: comma-separated problem@N (floor: each measured on its "
+              "DIRTRAN solution; nlp: each solved from its linear initial guess)");
+DEFINE_int32(nlp_max_iterations, 3000, "nlp mode: the interior-point methods' iteration budget");
 DEFINE_int32(factor_repeats, 5, "floor mode: numeric factorisations timed (the fastest counts)");
 DEFINE_int32(dense_size, 1500, "floor mode: the dense matrix that CHOLMOD's rate is measured on");
 DEFINE_int32(repeats, 2000, "Evaluate() calls per measurement (stride mode)");
@@ -215,7 +221,7 @@ void FloorRow(const std::string& robot, int N, const char* method, const Factori
 
 // --cases as (problem file, N) pairs; throws InputError on an item that is not problem@N or
 // whose problem file does not load.
-std::vector<std::pair<std::string, int>> FloorCases() {
+std::vector<std::pair<std::string, int>> Cases() {
   std::vector<std::pair<std::string, int>> out;
   const std::string cases = FLAGS_cases;
   for (size_t at = 0; at < cases.size();) {
@@ -242,7 +248,7 @@ std::vector<std::pair<std::string, int>> FloorCases() {
 }
 
 int FloorMode() {
-  const std::vector<std::pair<std::string, int>> cases = FloorCases();
+  const std::vector<std::pair<std::string, int>> cases = Cases();
   const double dense_rate = DenseFactorisationRate(FLAGS_dense_size, FLAGS_factor_repeats);
   std::printf("CHOLMOD's factorisation of a dense %d x %d SPD matrix: %.2f GFlop/s\n\n",
               FLAGS_dense_size, FLAGS_dense_size, 1e-9 * dense_rate);
@@ -325,10 +331,11 @@ int main(int argc, char** argv) {
     if (FLAGS_mode == "stride") return dirtrel::StrideMode();
     if (FLAGS_mode == "iteration") return dirtrel::IterationMode();
     if (FLAGS_mode == "floor") return dirtrel::FloorMode();
+    if (FLAGS_mode == "nlp") return dirtrel::NlpMode(dirtrel::Cases(), FLAGS_nlp_max_iterations);
     if (FLAGS_mode == "sweep") {
       return dirtrel::SweepMode({51, 101, 201, 401, 801}, {2, 4, 8, 12, 16, 24}, 5);
     }
-    std::fprintf(stderr, "error: --mode must be stride, iteration, floor or sweep\n");
+    std::fprintf(stderr, "error: --mode must be stride, iteration, floor, sweep or nlp\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

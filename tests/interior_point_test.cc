@@ -10,7 +10,9 @@
 #include <ceres/autodiff_cost_function.h>
 #include <gtest/gtest.h>
 
+#include "plugins/loader.h"
 #include "solver/constraints/kkt_residual.h"
+#include "solver/io/problem_file.h"
 #include "solver/optimizer/interior_point.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
@@ -257,9 +259,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedProblems, LagrangianHessian,
 // The target: the pendulum at N = 401 reaches IPOPT's optimum, T = 1.6040 s (also the
 // N = 101 value), within 1e-3 relative, from the problem file's initial guess.
 TEST(InteriorPoint, PendulumAtN401ReachesTheOptimum) {
-  PreparedProblem p =
-      PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml");
-  p.problem.knots = 401;
+  ProblemFile file =
+      LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml");
+  file.problem.knots = 401;  // before PrepareProblem, which resolves knot ranges against it
+  PreparedProblem p = PrepareProblem(std::move(file), RobotSearchPath(""));
   TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
   PenalizedProblem pp;
   AddDirtranTerms(p.problem, p.robot, &vars, &pp);

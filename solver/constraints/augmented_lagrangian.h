@@ -8,8 +8,8 @@
 //      bound-constrained-Lagrangian updates in
 //      the LANCELOT style: after each inner solve, if the violation v <= eta the multipliers
 //      are updated and eta tightened (eta <- eta / rho^0.9); otherwise rho grows by rho_growth
-//      and eta is reset to 1 / rho^0.1. (Growing rho every iteration with multiplier updates did
-//      not converge on the pendulum prototype.)
+//      and eta is reset to 1 / rho^0.1 (the alternative, growing rho at every iteration while
+//      updating the multipliers, does not converge on the pendulum).
 //   3. barrier (inequality_method = barrier, once every inequality is strictly satisfied): the
 //      inequalities switch to log barriers with weight mu, shrunk by barrier_mu_factor each
 //      outer iteration down to barrier_mu_min; every later iterate stays strictly feasible.

@@ -4,8 +4,8 @@
 //   Z_i = [A_i B_i G_i] = d f_h / d(x, u, w)   at (x_i, u_i, 0, h)         (nx x nz)
 // and, for their Jacobians, dZ_i / d(x_i, u_i, h)                          (nx*nz x ny)
 // with nz = nx + nu + nw, ny = nx + nu + 1. Computing these inside every block with nested
-// Jets repeats the same second-order work in every pass of every block (0.5 s per LM iteration
-// on a quadrotor-sized prototype). Here they are computed once per knot and evaluation point:
+// Jets would repeat the same second-order work in every pass of every block. Here they are
+// computed once per knot and evaluation point:
 //
 //   - As a ceres::EvaluationCallback, PrepareForEvaluation fills every knot's entry for the
 //     point Ceres is about to evaluate (values only, or values and derivatives when Jacobians

@@ -2,8 +2,9 @@
 // one consistent set.
 //
 // solution.json, trajectory.csv and trajectory.png belong together: a plan, its table and its
-// plot. Each file is written atomically (atomic_file.h), but a run killed between two of them,
-// or two runs writing the same directory, used to leave one run's JSON beside another's CSV.
+// plot. Each file is written atomically (atomic_file.h), but atomic files alone would let a run
+// killed between two of them, or two runs writing the same directory, leave one run's JSON
+// beside another's CSV.
 //
 //   OutputDirectory out = OutputDirectory::Open("out/pendulum");  // before the solve
 //   ... solve ...

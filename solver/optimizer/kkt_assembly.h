@@ -8,12 +8,11 @@
 //     (J'J + (1 + 1/delta) C'C) x = a + C'b / delta.
 // This class assembles that n x n matrix's lower triangle. It is positive definite when C has
 // full row rank on columns where J'J is singular (in DIRTREL: C_p is invertible), so
-// CHOLMOD's Cholesky factors it (kkt_solver.h). (Before, Eigen's simplicial LDL' factored the
-// whole (n + m) x (n + m) system: at nx = 12 that was 2-3x slower per factorisation, measured
-// once; the whole projected solve 2.0x slower, docs/benchmarks.md.)
-// Every residual block contributes a dense Gram matrix J_b' J_b on its own columns. Eigen's
-// sparse product J' * J, the triplet list and the pattern analysis were rebuilt after every
-// accepted step before; at nx = 12 that was about half of an iteration (perf).
+// CHOLMOD's Cholesky factors it (kkt_solver.h), which is cheaper than an LDL' of the whole
+// (n + m) x (n + m) system.
+// Every residual block contributes a dense Gram matrix J_b' J_b on its own columns, scattered
+// into the fixed pattern, so that no sparse product, triplet list or pattern analysis is
+// rebuilt after an accepted step.
 #ifndef DIRTREL_SOLVER_CONSTRAINTS_KKT_ASSEMBLY_H_
 #define DIRTREL_SOLVER_CONSTRAINTS_KKT_ASSEMBLY_H_
 

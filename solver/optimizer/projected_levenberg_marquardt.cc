@@ -80,11 +80,8 @@ ProjectedLmSummary SolveProjectedLm(ceres::Problem* problem, const std::function
   // Columns in residual order, not address order (parameter_order.h): repeatable runs.
   eval.parameter_blocks = VariableBlocksInResidualOrder(*problem);
   // One thread. F is summed here from the residuals (Ceres' threaded cost sum depends on the
-  // scheduling), so two would give the same iterates: measured after the column-order fix,
-  // the cart-pole at N = 51 and the pendulum at N = 101 took 773 and 16850 inner iterations
-  // with either, 3 runs each. (The difference once measured with two, 16500 against 16850,
-  // predates that fix.) Evaluation is a small part of an iteration here; the KKT assembly and
-  // factorisation dominate.
+  // scheduling), so more threads would give the same iterates; evaluation is a small part of
+  // an iteration here, the KKT assembly and factorisation dominate.
   eval.num_threads = 1;
   // Rows: the free residual blocks, then the projected ones.
   int free_rows = 0, constraint_rows = 0;

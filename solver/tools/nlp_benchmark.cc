@@ -5,7 +5,9 @@
 #include <functional>
 #include <memory>
 
+#include "plugins/loader.h"
 #include "solver/constraints/augmented_lagrangian.h"
+#include "solver/io/problem_file.h"
 #include "solver/optimizer/interior_point.h"
 #include "solver/prepare_problem.h"
 #include "solver/solve.h"
@@ -59,8 +61,10 @@ int NlpMode(const std::vector<std::pair<std::string, int>>& cases, int max_itera
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|%s\n",
               ipopt ? "---|---|---|---|---|" : "");
   for (const auto& [file, knots] : cases) {
-    PreparedProblem p = PrepareProblemFile(file);
-    p.problem.knots = knots;
+    // N before PrepareProblem, which resolves the obstacles' knot ranges against it.
+    ProblemFile loaded = LoadProblemFile(file);
+    loaded.problem.knots = knots;
+    PreparedProblem p = PrepareProblem(std::move(loaded), RobotSearchPath(""));
     using Clock = std::chrono::steady_clock;
     const Run al = Measure(p, [](PenalizedProblem* pp, const Problem& problem) {
       const AugmentedLagrangianResult r =

@@ -271,5 +271,28 @@ TEST(InteriorPoint, PendulumAtN401ReachesTheOptimum) {
   EXPECT_NEAR(vars.h() * (vars.N() - 1), 1.6040, 1.6040e-3);
 }
 
+// The quadrotor through the forest at N = 121 from the straight line through the trees: the
+// line search finds no acceptable step at violation 9.7, the restoration phase reaches a
+// feasible point, and the method converges there to the plan the augmented-Lagrangian loop
+// finds (cost 33.1564, docs/benchmarks.md).
+TEST(InteriorPoint, RestorationGetsTheQuadrotorOutOfTheTrees) {
+  ProblemFile file =
+      LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/quadrotor_forest.yaml");
+  file.problem.knots = 121;
+  PreparedProblem p = PrepareProblem(std::move(file), RobotSearchPath(""));
+  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
+  PenalizedProblem pp;
+  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
+  const AugmentedLagrangianResult r = SolveInteriorPoint(&pp, InteriorPointOptions(), nullptr);
+  ASSERT_TRUE(r.converged) << r.StatusText();
+  int restorations = 0;
+  for (const OuterIterationRecord& rec : r.history) {
+    restorations += rec.phase == "interior_point:restoration";
+  }
+  EXPECT_GE(restorations, 1);
+  // Two local optima are known here (33.1564 and IPOPT's 33.1328); 1e-3 tells them apart.
+  EXPECT_NEAR(r.objective, 33.1564, 1e-3);
+}
+
 }  // namespace
 }  // namespace dirtrel

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/SparseCholesky>
+#include <ceres/solver.h>
 
 #include "solver/interrupt.h"
 #include "solver/optimizer/nlp_blocks.h"
@@ -63,6 +64,31 @@ VectorXd Times(const NlpBlocks& nlp, Kind kind, int rows, const VectorXd& v) {
     out.segment(b.first_row, b.rows) = b.jacobian * local;
   }
   return out;
+}
+
+// Slacks for the constraint values g, pushed inside (IPOPT's kappa_1 = 1e-2).
+VectorXd PushedInside(const VectorXd& g) {
+  return g.unaryExpr([](double v) { return std::max(v, 1e-2 * std::max(1.0, std::abs(v))); });
+}
+
+// Levenberg-Marquardt on the problem's penalised constraints alone (cost_scale 0, the PHR
+// penalty on the inequalities), from its parameter values, in place; the penalty state is
+// restored afterwards.
+void Restore(PenalizedProblem* problem, int iterations) {
+  PenaltyState& state = problem->state();
+  const PenaltyState saved = state;
+  state.cost_scale = 0.0;
+  state.inequality_mode = InequalityMode::kPenalty;
+  state.inequality_shift = 0.0;
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = iterations;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem->problem(), &summary);
+  state = saved;
 }
 
 struct KktError {
@@ -122,7 +148,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   VectorXd z = nlp.Gather();
   VectorXd g = nlp.Inequalities();
   // Slacks pushed inside (IPOPT's kappa_1 = 1e-2), duals on the central path.
-  VectorXd s = g.unaryExpr([](double v) { return std::max(v, 1e-2 * std::max(1.0, std::abs(v))); });
+  VectorXd s = PushedInside(g);
   VectorXd y = mu * s.cwiseInverse();
   VectorXd lambda = VectorXd::Zero(me);
   // The filter of (theta, phi) pairs of the current barrier problem, and theta's bounds.
@@ -134,7 +160,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   VectorXd best_z = z, best_s = s, best_lambda = lambda, best_y = y;
   double best_violation = std::numeric_limits<double>::infinity();
   double best_objective = best_violation;
-  int failed_searches = 0;
+  int failed_searches = 0, restorations = 0;
 
   for (int iteration = 1;; ++iteration) {
     std::string worst;
@@ -312,9 +338,42 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       }
       alpha *= 0.5;
     }
+    if (!accepted && restorations < options.max_restorations) {
+      // Restoration: no acceptable point along the step, so the constraint violation alone is
+      // reduced (Levenberg-Marquardt on the penalised problem with its costs switched off),
+      // from the current point. The slacks and their multipliers then start again from the
+      // constraints' values, with a new filter.
+      ++restorations;
+      nlp.Scatter(z);
+      Restore(problem, options.restoration_iterations);
+      z = nlp.Gather();
+      if (!nlp.Evaluate(true, &failed)) {
+        result.status = OuterLoopStatus::kFailed;
+        result.failure = "could not evaluate " + failed + " after the restoration phase";
+        break;
+      }
+      g = nlp.Inequalities();
+      s = PushedInside(g);
+      y = mu * s.cwiseInverse();
+      filter.clear();
+      theta_max = -1.0;
+      result.outer_iterations = iteration;
+      OuterIterationRecord rec;
+      rec.iteration = iteration;
+      rec.phase = "interior_point:restoration";
+      rec.cost = nlp.Objective();
+      rec.max_violation = Violation(nlp, &rec.worst);
+      rec.rho = mu;
+      rec.inner_iterations = trials;
+      rec.seconds = elapsed();
+      rec.stationarity = Error(nlp, s, lambda, y, 0.0).stationarity;
+      result.history.push_back(rec);
+      if (on_iteration) on_iteration(rec);
+      continue;
+    }
     if (!accepted) {
-      // No acceptable point along the step: take the shortest one tried, and give up after a
-      // few such iterations in a row.
+      // No acceptable point along the step and no restoration left: take the shortest step
+      // tried, and give up after a few such iterations in a row.
       ++failed_searches;
       alpha *= 2.0;
     } else {

@@ -21,10 +21,12 @@
 // J'J + sum r_i grad^2 r_i, plus lambda_b' c_b's and -y_b' g_b's second derivatives, all from
 // central differences of the blocks' exact Jacobians (NlpBlocks::BlockHessian).
 // Then ds = J_g dz + g - s and dy = mu / s - y - Sigma ds; the step is cut to keep s and y
-// inside by the fraction tau = max(0.99, 1 - mu), and backtracked on the l1 merit function
-//     phi(z, s) = f - mu sum log s + nu (|c|_1 + |g - s|_1),   nu > |(lambda+, y+)|_inf,
-// for which the step is a descent direction. mu falls (to min(0.2 mu, mu^1.5)) each time the
-// barrier problem's KKT error is below 10 mu.
+// inside by the fraction tau = max(0.99, 1 - mu), and backtracked by a filter line search on
+// the infeasibility theta = |c|_1 + |g - s|_1 and the barrier objective phi = f - mu sum log s
+// (Wachter & Biegler, section 2.3), with one second-order correction of a rejected full step.
+// When no point along the step is acceptable, a restoration phase reduces theta alone
+// (Levenberg-Marquardt on the penalised constraints) and the iteration goes on from there.
+// mu falls (to min(0.2 mu, mu^1.5)) each time the barrier problem's KKT error is below 10 mu.
 //
 // Converged: the constraint violation max(|c|_inf, max(0, -g)) at or below `tolerance` and the
 // scaled KKT error (stationarity |grad L|_inf / s_d with IPOPT's s_d, and complementarity
@@ -47,6 +49,10 @@ struct InteriorPointOptions {
   double delta_c = 1e-9;
   // Line search: backtracking steps (halving) before the iteration counts as a failed search.
   int max_backtracks = 40;
+  // When a line search finds no acceptable point: at most this many restoration phases, each
+  // this many Levenberg-Marquardt iterations on the constraint violation alone.
+  int max_restorations = 3;
+  int restoration_iterations = 100;
 };
 
 // On the problem's current parameter values (the start), in place. The best iterate (lowest

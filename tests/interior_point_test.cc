@@ -73,6 +73,22 @@ struct SmallNlp {
 // reduced Hessian on the active set is 2).
 constexpr double kSolved = 1e-7;
 
+// DIRTRAN's terms of a shipped problem at N = `knots` (0: the file's), from its linear initial
+// guess. N is set before PrepareProblem, which resolves knot ranges against it.
+struct Transcribed {
+  PreparedProblem p;
+  TrajectoryVariables vars;
+  PenalizedProblem pp;
+  explicit Transcribed(const std::string& name, int knots = 0) {
+    ProblemFile file = LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/" + name);
+    if (knots > 0) file.problem.knots = knots;
+    p = PrepareProblem(std::move(file), RobotSearchPath(""));
+    vars = LinearInitialGuess(p.problem, *p.robot);
+    AddDirtranTerms(p.problem, p.robot, &vars, &pp);
+  }
+  double T() const { return vars.h() * (vars.N() - 1); }
+};
+
 TEST(InteriorPoint, SolvesASmallNlpWithCurvedEqualityAndActiveBound) {
   SmallNlp nlp;
   InteriorPointOptions options;
@@ -151,15 +167,12 @@ TEST(SymmetricBlockAssembly, SumsOverlappingBlocksIntoTheLowerTriangle) {
 // the augmented-Lagrangian loop reaches, T = 1.6046 s (docs/benchmarks.md), in far fewer
 // iterations.
 TEST(InteriorPoint, PendulumMinimumTime) {
-  PreparedProblem p =
-      PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml");
-  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
-  PenalizedProblem pp;
-  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
+  Transcribed t("pendulum.yaml");
+  PenalizedProblem& pp = t.pp;
   const AugmentedLagrangianResult r = SolveInteriorPoint(&pp, InteriorPointOptions(), nullptr);
   ASSERT_TRUE(r.converged) << r.StatusText();
   // Both solvers stop at violation 1e-6; T differs between them by 1e-5 there.
-  EXPECT_NEAR(vars.h() * (vars.N() - 1), 1.6046, 1e-4);
+  EXPECT_NEAR(t.T(), 1.6046, 1e-4);
   EXPECT_LE(r.violation.max(), 1e-6);
   EXPECT_LE(r.outer_iterations, 100);
   // The multipliers written back make the Lagrangian's gradient vanish.
@@ -189,12 +202,8 @@ TEST(InteriorPoint, PendulumMinimumTime) {
 class LagrangianHessian : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LagrangianHessian, MatchesSecondDifferencesOfTheValues) {
-  PreparedProblem p =
-      PrepareProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/" + GetParam());
-  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
-  PenalizedProblem pp;
-  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
-  NlpBlocks blocks(&pp);
+  Transcribed t(GetParam());
+  NlpBlocks blocks(&t.pp);
   ASSERT_TRUE(blocks.Evaluate(true, nullptr));
   std::srand(7);
   std::map<std::string, int> checked;  // one block of each kind of label
@@ -259,16 +268,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedProblems, LagrangianHessian,
 // The target: the pendulum at N = 401 reaches IPOPT's optimum, T = 1.6040 s (also the
 // N = 101 value), within 1e-3 relative, from the problem file's initial guess.
 TEST(InteriorPoint, PendulumAtN401ReachesTheOptimum) {
-  ProblemFile file =
-      LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml");
-  file.problem.knots = 401;  // before PrepareProblem, which resolves knot ranges against it
-  PreparedProblem p = PrepareProblem(std::move(file), RobotSearchPath(""));
-  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
-  PenalizedProblem pp;
-  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
-  const AugmentedLagrangianResult r = SolveInteriorPoint(&pp, InteriorPointOptions(), nullptr);
+  Transcribed t("pendulum.yaml", 401);
+  const AugmentedLagrangianResult r = SolveInteriorPoint(&t.pp, InteriorPointOptions(), nullptr);
   ASSERT_TRUE(r.converged) << r.StatusText();
-  EXPECT_NEAR(vars.h() * (vars.N() - 1), 1.6040, 1.6040e-3);
+  EXPECT_NEAR(t.T(), 1.6040, 1.6040e-3);
 }
 
 // The quadrotor through the forest at N = 121 from the straight line through the trees: the
@@ -276,14 +279,8 @@ TEST(InteriorPoint, PendulumAtN401ReachesTheOptimum) {
 // feasible point, and the method converges there to the plan the augmented-Lagrangian loop
 // finds (cost 33.1564, docs/benchmarks.md).
 TEST(InteriorPoint, RestorationGetsTheQuadrotorOutOfTheTrees) {
-  ProblemFile file =
-      LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/quadrotor_forest.yaml");
-  file.problem.knots = 121;
-  PreparedProblem p = PrepareProblem(std::move(file), RobotSearchPath(""));
-  TrajectoryVariables vars = LinearInitialGuess(p.problem, *p.robot);
-  PenalizedProblem pp;
-  AddDirtranTerms(p.problem, p.robot, &vars, &pp);
-  const AugmentedLagrangianResult r = SolveInteriorPoint(&pp, InteriorPointOptions(), nullptr);
+  Transcribed t("quadrotor_forest.yaml", 121);
+  const AugmentedLagrangianResult r = SolveInteriorPoint(&t.pp, InteriorPointOptions(), nullptr);
   ASSERT_TRUE(r.converged) << r.StatusText();
   int restorations = 0;
   for (const OuterIterationRecord& rec : r.history) {

@@ -42,5 +42,20 @@ TEST(ParseNumberTest, RefusesEverythingElseAndLeavesTheOutputAlone) {
   }
 }
 
+// A problem file may hold a scalar as long as the file (1 MiB). std::regex's recursive matcher
+// overflowed the stack (SIGSEGV) from about 1e5 digits on; the scanner takes them in one pass.
+TEST(ParseNumberTest, ScalarsAsLongAsAProblemFile) {
+  const std::string digits(1 << 20, '1');
+  double value = 0.0;
+  EXPECT_FALSE(ParseNumber(digits, &value));  // 1.1e1048575 overflows
+  const std::string zeros = "0." + std::string(1 << 20, '0') + "5";
+  ASSERT_TRUE(ParseNumber(zeros, &value));
+  EXPECT_EQ(value, 0.0);  // 5e-1048577 underflows to 0, a number like 1e-999
+  EXPECT_FALSE(ParseNumber(std::string(1 << 20, '.'), &value));
+  EXPECT_FALSE(ParseNumber(digits + "*pi", &value));  // the factor overflows
+  ASSERT_TRUE(ParseNumber("2" + std::string(1 << 20, ' ') + "*pi", &value));
+  EXPECT_EQ(value, 2 * M_PI);
+}
+
 }  // namespace
 }  // namespace dirtrel

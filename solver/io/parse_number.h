@@ -7,8 +7,10 @@
 //               are exact as well)
 //
 // Blanks around the text are ignored. Refused: everything else, including NaN, hexadecimal
-// (0x10) and a decimal that overflows to infinity (1e999). Callers that need a finite value
-// check std::isfinite themselves (an input bound may be -inf, a mass may not).
+// (0x10), a decimal that overflows to infinity (1e999) and a multiple of pi that does (a factor
+// of 400 digits). Callers that need a finite value check std::isfinite themselves (an input
+// bound may be -inf, a mass may not). Time is linear in the length of the text, stack use
+// constant: a scalar may be as long as the file it is in.
 #ifndef DIRTREL_SOLVER_IO_PARSE_NUMBER_H_
 #define DIRTREL_SOLVER_IO_PARSE_NUMBER_H_
 

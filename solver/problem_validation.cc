@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -69,6 +70,7 @@ class ProblemChecker {
   }
 
   void Run() const {
+    CheckRobotDimensions();
     CheckHorizon();
     CheckBoundaryStates();
     CheckBounds(problem_.input_bounds, "constraints.input_bounds", 'u');
@@ -181,6 +183,20 @@ class ProblemChecker {
            "must be positive definite (" + role + "), but its smallest eigenvalue is " +
                Num(lambda) +
                "; make every eigenvalue > 0 (for a diagonal matrix: every diagonal entry > 0)");
+    }
+  }
+
+  // The robot's own dimensions (after its parameters): what every list below is sized by.
+  void CheckRobotDimensions() const {
+    for (const auto& [n, what, least] :
+         {std::make_tuple(nx_, "nx (states)", 1), std::make_tuple(nu_, "nu (inputs)", 0),
+          std::make_tuple(nw_, "nw (disturbances)", 0)}) {
+      if (n < least || n > kMaxDimension) {
+        Fail(problem_.parameters.empty() ? "robot" : "parameters",
+             "robot '" + robot_.Name() + "' has " + what + " = " + std::to_string(n) +
+                 "; the solver takes " + std::to_string(least) + " to " +
+                 std::to_string(kMaxDimension) + " (README, \"Input limits\")");
+      }
     }
   }
 

@@ -322,6 +322,20 @@ TEST(ProblemFileTest, OtherWordsAreNotNumbers) {
   }
 }
 
+// A scalar as long as the file allows: before, the number parser's std::regex overflowed the
+// stack on it (SIGSEGV, exit 139). The message shows only its start.
+TEST(ProblemFileTest, AScalarOfAHundredThousandDigitsIsAnErrorNotACrash) {
+  const std::string digits(200000, '1');
+  const std::string message = InputErrorOf([&] {
+    ParseProblemYaml(Minimal("x0: [0, 0]", "x0: [" + digits + ", 0]"), "inline.yaml");
+  });
+  EXPECT_NE(message.find("inline.yaml:4: field 'x0[0]': '" + digits.substr(0, 40) +
+                         "...' (200000 characters) is not a number"),
+            std::string::npos)
+      << message.substr(0, 300);
+  EXPECT_LT(message.size(), 400u);
+}
+
 TEST(ProblemFileTest, DiagonalAndRowFormsGiveTheSameMatrix) {
   const Problem rows =
       ParseProblemYaml(Minimal("Q: {diag: [10, 1]}", "Q: [[10, 0], [0, 1]]"), "a.yaml").problem;

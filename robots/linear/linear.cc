@@ -2,7 +2,8 @@
 // RobotModel ABI with analytic derivatives, to show a plugin that does not use the Jet SDK).
 //
 // Parameters, applied in the order given:
-//   nx, nu, nw     dimensions (resizing keeps the overlapping entries, new entries are 0)
+//   nx, nu, nw     dimensions, at most kMaxRobotDimension (resizing keeps the overlapping
+//                  entries, new entries are 0)
 //   nq             configuration count: 0, or nx / 2 when x = [q; qdot]
 //   A[i,j], B[i,j], G[i,j]   matrix entries (0-based indices)
 // Default: the double integrator, A = [0 1; 0 0], B = G = [0; 1], nq = 1.
@@ -53,11 +54,15 @@ class LinearSystem final : public dirtrel::RobotModel {
   bool SetParameter(const std::string& name, double value, std::string* error) override {
     if (!std::isfinite(value)) return Fail(error, "parameter '" + name + "' must be finite");
     if (name == "nx" || name == "nu" || name == "nw" || name == "nq") {
-      const int n = static_cast<int>(value);
-      if (n != value || n < 0 || (name == "nx" && n < 1)) {
+      // At most kMaxRobotDimension, checked before the cast and before A, B, G are resized.
+      if (value != std::floor(value) || value < (name == "nx" ? 1 : 0) ||
+          value > dirtrel::kMaxRobotDimension) {
         return Fail(error, "parameter '" + name + "' of robot 'linear' must be a " +
-                               (name == "nx" ? "positive" : "non-negative") + " integer");
+                               (name == "nx" ? "positive" : "non-negative") +
+                               " integer of at most " +
+                               std::to_string(dirtrel::kMaxRobotDimension));
       }
+      const int n = static_cast<int>(value);
       if (name == "nq") {
         if (n != 0 && 2 * n != nx_) {
           return Fail(error, "parameter 'nq' of robot 'linear' must be 0 or nx/2 = " +

@@ -50,9 +50,15 @@ int EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-// What a node is, for "expected X, got Y" messages.
+// What a node is, for "expected X, got Y" messages. A long scalar is cut to its start (a
+// scalar may be as long as the file).
 std::string Kind(const YAML::Node& node) {
+  constexpr size_t kShown = 40;
   if (!node.IsDefined() || node.IsNull()) return "nothing (an empty value)";
+  if (node.IsScalar() && node.Scalar().size() > kShown) {
+    return "'" + node.Scalar().substr(0, kShown) + "...' (" +
+           std::to_string(node.Scalar().size()) + " characters)";
+  }
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsSequence()) return "a list";
   return "a map";
@@ -135,11 +141,26 @@ class Reader {
     return value;
   }
 
+  // A list that stands for one dimension of a robot (the entries of a vector, the rows of a
+  // matrix or a row): at most kMaxDimension entries, checked before anything is built from it.
+  // `of` says what the entries are ("entries", "rows").
+  void CheckDimension(const YAML::Node& list, const std::string& field, const char* of) const {
+    if (list.size() > static_cast<size_t>(kMaxDimension)) {
+      FailField(list, field,
+                "has " + std::to_string(list.size()) + " " + of + ", more than the " +
+                    std::to_string(kMaxDimension) +
+                    " states, inputs or disturbances a robot may have (README, \"Input "
+                    "limits\"); give one per state, input or disturbance of the robot "
+                    "(dirtrel_solve --list_robots shows its dimensions)");
+    }
+  }
+
   // A list of numbers; records "field[i]".
   Eigen::VectorXd Vector(const YAML::Node& node, const std::string& field) {
     if (!node.IsSequence()) {
       FailField(node, field, "expected a list of numbers like [0, 1.5], got " + Kind(node));
     }
+    CheckDimension(node, field, "entries");
     Eigen::VectorXd v(static_cast<Eigen::Index>(node.size()));
     for (size_t i = 0; i < node.size(); ++i) {
       const std::string element = field + "[" + std::to_string(i) + "]";
@@ -244,11 +265,13 @@ Eigen::MatrixXd Reader::Matrix(const YAML::Node& node, const std::string& field)
   if (!node.IsSequence()) {
     FailField(node, field, "expected a matrix, got " + Kind(node) + "; " + forms);
   }
+  CheckDimension(node, field, "rows");
   const Eigen::Index rows = static_cast<Eigen::Index>(node.size());
   if (rows == 0) return Eigen::MatrixXd(0, 0);
   if (node[0].IsScalar()) {
     FailField(node, field, "expected a matrix (a list of rows), got a flat list; " + forms);
   }
+  CheckDimension(node[0], field + "[0]", "entries");
   const Eigen::Index cols = static_cast<Eigen::Index>(node[0].size());
   Eigen::MatrixXd m(rows, cols);
   for (Eigen::Index i = 0; i < rows; ++i) {
@@ -297,6 +320,19 @@ void ParseParameters(Reader* reader, const YAML::Node& node, Problem* problem) {
         "expected a map of names to values like {m: 1.0, lc: 0.5}, got " + Kind(node));
   }
   std::vector<std::string> seen;
+  // Checked before each value is stored: a matrix counts its entries, so {diag: [...]} of n
+  // entries adds n^2 (the bound on n keeps one matrix small, this one the sum).
+  size_t values = 0;
+  const auto count = [&](const YAML::Node& at, const std::string& field, size_t n) {
+    values += n;
+    if (values > static_cast<size_t>(kMaxParameterValues)) {
+      reader->FailField(at, field,
+                        "brings the parameters to " + std::to_string(values) +
+                            " values, more than the " + std::to_string(kMaxParameterValues) +
+                            " a problem file may set (README, \"Input limits\"; a matrix "
+                            "counts its entries)");
+    }
+  };
   for (const auto& entry : node) {
     if (!entry.first.IsScalar()) {
       reader->Fail(entry.first, "a parameter name must be a plain name, got " + Kind(entry.first));
@@ -310,6 +346,7 @@ void ParseParameters(Reader* reader, const YAML::Node& node, Problem* problem) {
     reader->Record(field, entry.first);
     const YAML::Node& value = entry.second;
     if (value.IsScalar()) {
+      count(value, field, 1);
       problem->parameters.emplace_back(name, reader->Number(value, field));
       continue;
     }
@@ -317,6 +354,7 @@ void ParseParameters(Reader* reader, const YAML::Node& node, Problem* problem) {
       reader->FailField(value, field, "expected a number or a matrix, got " + Kind(value));
     }
     const Eigen::MatrixXd m = reader->Matrix(value, field);
+    count(value, field, static_cast<size_t>(m.size()));
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       for (Eigen::Index j = 0; j < m.cols(); ++j) {
         const std::string entry_name =
@@ -384,6 +422,13 @@ void ParseObstacles(Reader* reader, const YAML::Node& node, Problem* problem) {
   if (!node.IsSequence()) {
     reader->FailField(node, path,
                       "expected a list of obstacles like [" + example + "], got " + Kind(node));
+  }
+  if (node.size() > static_cast<size_t>(kMaxObstacles)) {
+    reader->FailField(node, path,
+                      "has " + std::to_string(node.size()) + " obstacles, more than the " +
+                          std::to_string(kMaxObstacles) +
+                          " a problem may have (README, \"Input limits\"; each is a "
+                          "constraint at every knot); merge nearby circles into larger ones");
   }
   for (size_t k = 0; k < node.size(); ++k) {
     const std::string field = path + "[" + std::to_string(k) + "]";
@@ -527,7 +572,9 @@ void ParseSimulation(Reader* reader, const YAML::Node& node, SimulationSpec* spe
     const Eigen::VectorXd v =
         reader->Vector(section.Get("angle_states"), section.Field("angle_states"));
     for (Eigen::Index i = 0; i < v.size(); ++i) {
-      if (v[i] != std::floor(v[i])) {
+      // In range before the cast (a cast of 1e300 or .inf to int is undefined); ValidateProblem
+      // checks the index against nx.
+      if (v[i] != std::floor(v[i]) || std::abs(v[i]) > kMaxDimension) {
         reader->FailField(section.Get("angle_states"), section.Field("angle_states"),
                           "entry " + std::to_string(i) + " is not a state index (0, 1, ...)");
       }

@@ -43,6 +43,12 @@ namespace dirtrel {
 // Bump on every binary-incompatible change to RobotModel or ParameterInfo.
 constexpr int kRobotAbiVersion = 1;
 
+// The most states, inputs or disturbances a robot may have (each of nx, nu, nw). The solver
+// refuses a robot with more, and bounds every list of a problem file by it before the robot is
+// known, so that a list of a million entries is an error and not a dense million-squared
+// matrix. A robot whose dimensions are parameters refuses larger values itself.
+constexpr int kMaxRobotDimension = 200;
+
 // A named physical parameter of a robot, e.g. {"m", "kg", "pendulum mass", 1.0}.
 struct ParameterInfo {
   std::string name;

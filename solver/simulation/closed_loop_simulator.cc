@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "solver/error.h"
+#include "solver/input_limits.h"
 
 namespace dirtrel {
 namespace {
@@ -61,6 +62,14 @@ ClosedLoopSimulator::ClosedLoopSimulator(const Solution& plan, ClosedLoopOptions
     }
   }
   if (options_.substeps < 1) throw InputError("--substeps must be at least 1");
+  const long long values = ((N - 1) * static_cast<long long>(options_.substeps) + 1) * nx;
+  if (values > kMaxSimulationValues) {
+    throw InputError("--substeps=" + std::to_string(options_.substeps) +
+                     " with N = " + std::to_string(N) + " knots and nx = " + std::to_string(nx) +
+                     " makes a path of " + std::to_string(values) + " state entries, more than " +
+                     std::to_string(kMaxSimulationValues) +
+                     " (README, \"Input limits\"); give fewer --substeps");
+  }
   for (const Eigen::VectorXd* b : {&options_.u_lower, &options_.u_upper}) {
     if (b->size() != 0 && b->size() != nu) {
       throw InputError("closed-loop simulation: input bounds have " + std::to_string(b->size()) +

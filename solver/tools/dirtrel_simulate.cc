@@ -8,30 +8,20 @@
 //       --problem=data/problems/pendulum.yaml --samples=25 --sample_parameter=m:0.8:1.2
 //       --out=out/funnel
 //
-// A thin main: the flags become a SimulateOptions, and Simulate (solver/simulation/simulate.h)
-// does the rest. Every run writes DIR/simulation.csv and DIR/simulation.json
-// (simulation_<label>.* for several solutions) and prints a verdict line. --sweep adds
-// sweep.csv, sweep.json, sweep.png and a printed table (sweep_mode.h); --samples adds
-// funnel.png (funnel_<label>.png), funnel.json and the coverage fraction (sample_mode.h);
-// --compare adds compare.png.
+// A thin main: the flags become a SimulateOptions (ParseSimulateFlags, simulate_flags.h), and
+// Simulate (solver/simulation/simulate.h) does the rest. Every run writes DIR/simulation.csv
+// and DIR/simulation.json (simulation_<label>.* for several solutions) and prints a verdict
+// line. --sweep adds sweep.csv, sweep.json, sweep.png and a printed table (sweep_mode.h);
+// --samples adds funnel.png (funnel_<label>.png), funnel.json and the coverage fraction
+// (sample_mode.h); --compare adds compare.png.
 //
 // Exit codes: 0 the simulations ran (a failed swing-up is a result, success = false, not an
 // error); 2 bad input (unreadable solution or problem file, unknown parameter, malformed
 // flag, a missing plugin).
-#include <string>
-#include <vector>
-
 #include <gflags/gflags.h>
-#include <Eigen/Core>
 
-#include "common/split_list.h"
-#include "solver/error.h"
-#include "solver/io/parse_number.h"
-#include "solver/simulation/disturbance_spec.h"
-#include "solver/simulation/parameter_sweep.h"
-#include "solver/simulation/plant_parameters.h"
-#include "solver/simulation/sample_mode.h"
 #include "solver/simulation/simulate.h"
+#include "solver/simulation/simulate_flags.h"
 #include "solver/simulation/simulate_options.h"
 #include "solver/tools/tool_main.h"
 
@@ -52,18 +42,18 @@ DEFINE_string(set, "",
 DEFINE_string(disturbance, "none",
               "none | constant:w1,.. | ellipsoid (uniform in W) | ellipsoid:boundary | "
               "noise:a1,.. (band-limited, peak |w_j| = a_j).");
-DEFINE_uint64(seed, dirtrel::SimulateOptions().seed,
+DEFINE_uint64(seed, dirtrel::SimulateFlags().seed,
               "Seed of the random disturbances and parameter samples.");
-DEFINE_int32(substeps, dirtrel::SimulateOptions().substeps, "RK4 substeps per knot interval.");
+DEFINE_int32(substeps, dirtrel::SimulateFlags().substeps, "RK4 substeps per knot interval.");
 DEFINE_string(sweep, "", "Parameter sweep name:start:stop:step, e.g. mu:0:0.5:0.001.");
 DEFINE_int32(samples, 0, "Number of sampled closed-loop runs for the funnel plot (Fig. 2).");
 DEFINE_string(sample_parameter, "",
               "Parameter drawn uniformly per sample, name:lo:hi (e.g. m:0.8:1.2).");
 DEFINE_bool(compare, false, "Write compare.png: the plans (and their closed loops) overlaid.");
 DEFINE_string(out, "out/simulate", "Output directory.");
-DEFINE_double(angle_tolerance, dirtrel::SimulateOptions().angle_tolerance,
+DEFINE_double(angle_tolerance, dirtrel::SimulateFlags().angle_tolerance,
               "Success: |wrap(angle(T) - goal)| <= this (rad).");
-DEFINE_double(rate_tolerance, dirtrel::SimulateOptions().rate_tolerance,
+DEFINE_double(rate_tolerance, dirtrel::SimulateFlags().rate_tolerance,
               "Success: |rate(T) - goal| <= this (rad/s).");
 DEFINE_string(angle_state, "",
               "States judged as angles (modulo 2 pi): names or indices, comma-separated, or "
@@ -77,25 +67,6 @@ DEFINE_string(plugin_dir, "",
 DEFINE_string(robot_path, "", "Load the robot from this plugin file instead of by name.");
 DEFINE_bool(plot, true, "Write the PNG plots (needs gnuplot).");
 
-namespace {
-
-using dirtrel::InputError;
-using dirtrel::SplitList;
-
-// A comma-separated list of numbers; an empty text is the empty vector.
-Eigen::VectorXd ParseVector(const std::string& text, const std::string& what) {
-  const std::vector<std::string> items = SplitList(text);
-  Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
-  for (size_t i = 0; i < items.size(); ++i) {
-    if (!dirtrel::ParseNumber(items[i], &v[static_cast<Eigen::Index>(i)])) {
-      throw InputError(what + ": '" + items[i] + "' is not a number");
-    }
-  }
-  return v;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   return dirtrel::ToolMain(
       argc, argv,
@@ -106,34 +77,31 @@ int main(int argc, char** argv) {
       "exit codes: 0 simulated (a failed swing-up is success=false, still 0), 2 bad input,\n"
       "1 unexpected internal error",
       [] {
-        if (FLAGS_solution.empty()) {
-          throw InputError("--solution is required, e.g. --solution=out/pendulum/solution.json");
-        }
         // Every flag is checked before the first run.
-        dirtrel::SimulateOptions o;
-        o.solutions = SplitList(FLAGS_solution);
-        o.labels = SplitList(FLAGS_labels);
-        o.set = dirtrel::ParseParameterAssignments(FLAGS_set, "--set");
-        o.set_text = FLAGS_set;
-        o.disturbance = dirtrel::ParseDisturbanceSpec(FLAGS_disturbance, "--disturbance");
-        if (!FLAGS_sweep.empty()) o.sweep = dirtrel::ParseSweepRange(FLAGS_sweep, "--sweep");
-        o.samples = FLAGS_samples;
-        o.sample = dirtrel::ParseSampleSpec(FLAGS_sample_parameter, FLAGS_samples);
-        o.problem = FLAGS_problem;
-        o.u_lower = ParseVector(FLAGS_u_lower, "--u_lower");
-        o.u_upper = ParseVector(FLAGS_u_upper, "--u_upper");
-        o.goal = ParseVector(FLAGS_goal, "--goal");
-        o.seed = FLAGS_seed;
-        o.substeps = FLAGS_substeps;
-        o.compare = FLAGS_compare;
-        o.out = FLAGS_out;
-        o.angle_tolerance = FLAGS_angle_tolerance;
-        o.rate_tolerance = FLAGS_rate_tolerance;
-        o.angle_state = FLAGS_angle_state;
-        o.rate_state = FLAGS_rate_state;
-        o.plugin_dir = FLAGS_plugin_dir;
-        o.robot_path = FLAGS_robot_path;
-        o.plot = FLAGS_plot;
+        dirtrel::SimulateFlags f;
+        f.solution = FLAGS_solution;
+        f.labels = FLAGS_labels;
+        f.problem = FLAGS_problem;
+        f.u_lower = FLAGS_u_lower;
+        f.u_upper = FLAGS_u_upper;
+        f.goal = FLAGS_goal;
+        f.set = FLAGS_set;
+        f.disturbance = FLAGS_disturbance;
+        f.seed = FLAGS_seed;
+        f.substeps = FLAGS_substeps;
+        f.sweep = FLAGS_sweep;
+        f.samples = FLAGS_samples;
+        f.sample_parameter = FLAGS_sample_parameter;
+        f.compare = FLAGS_compare;
+        f.out = FLAGS_out;
+        f.angle_tolerance = FLAGS_angle_tolerance;
+        f.rate_tolerance = FLAGS_rate_tolerance;
+        f.angle_state = FLAGS_angle_state;
+        f.rate_state = FLAGS_rate_state;
+        f.plugin_dir = FLAGS_plugin_dir;
+        f.robot_path = FLAGS_robot_path;
+        f.plot = FLAGS_plot;
+        const dirtrel::SimulateOptions o = dirtrel::ParseSimulateFlags(f);
         dirtrel::Simulate(o);
         return 0;  // simulated; a failed run is a result, not an error
       });

@@ -1,0 +1,95 @@
+// ParseSimulateFlags: each flag's text parsed by its own parser, the counts and tolerances
+// range-checked (simulate_flags.h).
+#include "solver/simulation/simulate_flags.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/format_number.h"
+#include "common/split_list.h"
+#include "solver/error.h"
+#include "solver/input_limits.h"
+#include "solver/io/parse_number.h"
+#include "solver/simulation/disturbance_spec.h"
+#include "solver/simulation/parameter_sweep.h"
+#include "solver/simulation/plant_parameters.h"
+#include "solver/simulation/sample_mode.h"
+
+namespace dirtrel {
+namespace {
+
+// A comma-separated list of numbers; an empty text is the empty vector. At most kMaxDimension
+// entries (one per input or state), checked before the vector is built.
+Eigen::VectorXd ParseVector(const std::string& text, const std::string& what) {
+  const std::vector<std::string> items = SplitList(text);
+  if (items.size() > static_cast<size_t>(kMaxDimension)) {
+    throw InputError(what + ": " + std::to_string(items.size()) + " numbers, more than the " +
+                     std::to_string(kMaxDimension) +
+                     " states or inputs a robot may have (README, \"Input limits\")");
+  }
+  Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (!ParseNumber(items[i], &v[static_cast<Eigen::Index>(i)])) {
+      throw InputError(what + ": '" + items[i] + "' is not a number");
+    }
+  }
+  return v;
+}
+
+void CheckRange(const char* flag, long long value, long long lo, long long hi,
+                const std::string& what) {
+  if (value < lo || value > hi) {
+    throw InputError(std::string("--") + flag + "=" + std::to_string(value) + ": give " +
+                     std::to_string(lo) + " to " + std::to_string(hi) + " " + what +
+                     " (README, \"Input limits\")");
+  }
+}
+
+void CheckTolerance(const char* flag, double value) {
+  if (!(value >= 0.0)) {
+    throw InputError(std::string("--") + flag + "=" + FormatNumber(value) +
+                     ": give a tolerance >= 0 (.inf: not judged)");
+  }
+}
+
+}  // namespace
+
+SimulateOptions ParseSimulateFlags(const SimulateFlags& f) {
+  if (f.solution.empty()) {
+    throw InputError("--solution is required, e.g. --solution=out/pendulum/solution.json");
+  }
+  CheckRange("substeps", f.substeps, 1, kMaxSubsteps, "RK4 substeps per knot interval");
+  CheckRange("samples", f.samples, 0, kMaxSamples, "sampled runs");
+  CheckTolerance("angle_tolerance", f.angle_tolerance);
+  CheckTolerance("rate_tolerance", f.rate_tolerance);
+  SimulateOptions o;
+  o.solutions = SplitList(f.solution);
+  o.labels = SplitList(f.labels);
+  o.set = ParseParameterAssignments(f.set, "--set");
+  o.set_text = f.set;
+  o.disturbance = ParseDisturbanceSpec(f.disturbance, "--disturbance");
+  if (!f.sweep.empty()) o.sweep = ParseSweepRange(f.sweep, "--sweep");
+  o.samples = f.samples;
+  o.sample = ParseSampleSpec(f.sample_parameter, f.samples);
+  o.problem = f.problem;
+  o.u_lower = ParseVector(f.u_lower, "--u_lower");
+  o.u_upper = ParseVector(f.u_upper, "--u_upper");
+  o.goal = ParseVector(f.goal, "--goal");
+  o.seed = f.seed;
+  o.substeps = f.substeps;
+  o.compare = f.compare;
+  o.out = f.out;
+  o.angle_tolerance = f.angle_tolerance;
+  o.rate_tolerance = f.rate_tolerance;
+  o.angle_state = f.angle_state;
+  o.rate_state = f.rate_state;
+  o.plugin_dir = f.plugin_dir;
+  o.robot_path = f.robot_path;
+  o.plot = f.plot;
+  return o;
+}
+
+}  // namespace dirtrel

@@ -77,9 +77,11 @@ class Checker {
   bool CheckStructure() {
     const RobotModel& r = robot_;
     if (r.Name().empty()) Problem("Name() is empty");
-    if (nx_ <= 0 || nu_ < 0 || nw_ < 0) {
+    const int most = kMaxRobotDimension;
+    if (nx_ <= 0 || nu_ < 0 || nw_ < 0 || nx_ > most || nu_ > most || nw_ > most) {
       Problem("dimensions nx = " + std::to_string(nx_) + ", nu = " + std::to_string(nu_) +
-              ", nw = " + std::to_string(nw_) + " are invalid (need nx > 0, nu >= 0, nw >= 0)");
+              ", nw = " + std::to_string(nw_) + " are invalid (need 0 < nx <= " +
+              std::to_string(most) + ", 0 <= nu, nw <= " + std::to_string(most) + ")");
       report_->structure_problems = static_cast<int>(report_->problems.size());
       return false;
     }
@@ -362,6 +364,26 @@ PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples, u
     checker.CheckPoint(z);
   }
   if (samples <= 0) report.problems.push_back("no sample points requested");
+  return report;
+}
+
+PluginCheckReport CheckPluginDerivativesAt(const RobotModel& robot,
+                                           const std::vector<std::vector<double>>& points) {
+  PluginCheckReport report;
+  report.robot = robot.Name();
+  Checker checker(robot, &report);
+  if (!checker.CheckStructure()) return report;
+  const size_t nz = static_cast<size_t>(checker.nx() + checker.nu() + checker.nw());
+  for (size_t p = 0; p < points.size(); ++p) {
+    if (points[p].size() != nz) {
+      report.problems.push_back("point " + std::to_string(p) + " has " +
+                                std::to_string(points[p].size()) +
+                                " entries, not nx + nu + nw = " + std::to_string(nz));
+      continue;
+    }
+    checker.CheckPoint(points[p]);
+  }
+  if (points.empty()) report.problems.push_back("no points given");
   return report;
 }
 

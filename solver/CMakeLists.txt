@@ -18,6 +18,8 @@ target_link_libraries(dirtrel_solver PUBLIC dirtrel_plugins dirtrel_plugin_sdk C
                                             Eigen3::Eigen yaml-cpp Threads::Threads)
 target_include_directories(dirtrel_solver PRIVATE ${DIRTREL_CHOLMOD_INCLUDE_DIR})
 target_link_libraries(dirtrel_solver PRIVATE ${DIRTREL_CHOLMOD_LIBRARY})
+# A stalled solve checks the plugin's derivatives at its iterate (stall_derivative_check.h).
+target_link_libraries(dirtrel_solver PRIVATE dirtrel_plugin_check)
 dirtrel_set_warnings(dirtrel_solver)
 
 add_subdirectory(tools)

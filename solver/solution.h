@@ -35,6 +35,18 @@ struct OuterIterationRecord {
   double stationarity = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The robot plugin's derivatives checked at the iterate where a solve stalled
+// (solver/stall_derivative_check.h): the knots checked, whether the plugin's Jacobian and Hessian
+// agree there with central differences of its Dynamics, and the worst disagreement.
+struct DerivativeCheckRecord {
+  bool ran = false;          // false: the solve converged, or stopped on a signal
+  std::vector<int> knots;    // the knots checked, z = [x_k; u_k; w = 0]
+  bool agree = true;         // every check passed at every knot
+  int worst_knot = -1;       // the knot of the worst error (-1 while every error is 0)
+  std::string worst;         // the plugin check's message for it, naming output and input
+  double worst_ratio = 0.0;  // that error over its tolerance (> 1: they disagree)
+};
+
 struct Solution {
   std::string robot, method, integrator;
   int N = 0, nx = 0, nu = 0, nw = 0;
@@ -94,6 +106,8 @@ struct Solution {
   // Failed residual evaluations over the whole solve and the last one (as in the records).
   long long failed_evaluations = 0;
   std::string last_failed_evaluation;
+  // Status max_iterations, stalled or infeasible: the plugin's derivatives at the result.
+  DerivativeCheckRecord derivative_check;
 };
 
 }  // namespace dirtrel

@@ -17,6 +17,7 @@
 #include "solver/reduced/formulation_choice.h"
 #include "solver/reduced/reduced_robust_part.h"
 #include "solver/reduced/reduced_transcription.h"
+#include "solver/stall_derivative_check.h"
 #include "solver/transcription/dirtrel_transcription.h"
 #include "solver/transcription/initial_guess.h"
 #include "solver/transcription/transcription.h"
@@ -371,6 +372,11 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     s.converged = false;
     s.status = "failed: non-finite cost";
   }
+  // A wrong plugin derivative looks like a stall (stall_derivative_check.h): check them there.
+  const bool stalled = r.status == OuterLoopStatus::kMaxIterations ||
+                       r.status == OuterLoopStatus::kStalled ||
+                       r.status == OuterLoopStatus::kInfeasible;
+  if (!r.converged && stalled) s.derivative_check = CheckDerivativesAtKnots(*robot, s.x, s.u);
   s.solve_seconds = Seconds(start);
   return s;
 }

@@ -401,6 +401,70 @@ TEST_F(SolutionIoTest, IllShapedFieldIsNamed) {
   }
 }
 
+// The message of the InputError that parsing `json` throws ("" and a failure if none).
+std::string ParseErrorOf(const std::string& json) {
+  try {
+    ParseSolutionJson(json, "s.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+// `json` with the first `from` replaced by `to`.
+std::string Replaced(std::string json, const std::string& from, const std::string& to) {
+  const size_t at = json.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) json.replace(at, from.size(), to);
+  return json;
+}
+
+TEST_F(SolutionIoTest, DerivativeCheckRoundTripsAndIsWrittenOnlyAfterAStall) {
+  Solution s = MakeSolution();
+  EXPECT_EQ(SolutionToJson(s).find("derivative_check"), std::string::npos);
+  s.derivative_check.ran = true;
+  s.derivative_check.knots = {0, 5, 19};
+  s.derivative_check.agree = false;
+  s.derivative_check.worst_knot = 5;
+  s.derivative_check.worst = "d f[velocity] / d u[force]: analytic -1 vs numeric 1 at x = [0, 0]";
+  s.derivative_check.worst_ratio = 2e6;
+  const Solution r = ParseSolutionJson(SolutionToJson(s), "s.json");
+  EXPECT_TRUE(r.derivative_check.ran);
+  EXPECT_EQ(r.derivative_check.knots, s.derivative_check.knots);
+  EXPECT_FALSE(r.derivative_check.agree);
+  EXPECT_EQ(r.derivative_check.worst_knot, 5);
+  EXPECT_EQ(r.derivative_check.worst, s.derivative_check.worst);
+  EXPECT_SAME(r.derivative_check.worst_ratio, s.derivative_check.worst_ratio);
+}
+
+// yaml-cpp reads the JSON, and an alias would stand for a whole matrix in a few bytes
+// ("P": [*p, *p, ...]), so the 64 MiB file limit would no longer bound what is built. JSON has
+// no anchors, aliases or tags; outside a string each is refused. Inside a string it is text.
+TEST_F(SolutionIoTest, YamlAnchorsAliasesAndTagsAreNotJson) {
+  const std::string json = SolutionToJson(MakeSolution());
+  const std::string anchored = Replaced(json, "\"P\": [", "\"P\": &p [");
+  EXPECT_EQ(ParseErrorOf(anchored).rfind("s.json: not valid JSON: '&' at byte ", 0), 0u)
+      << ParseErrorOf(anchored);
+  EXPECT_NE(ParseErrorOf(Replaced(json, "\"E\": [", "\"E\": *p, \"E2\": [")).find("'*'"),
+            std::string::npos);
+  EXPECT_NE(ParseErrorOf(Replaced(json, "\"h\": ", "\"h\": !!float ")).find("'!'"),
+            std::string::npos);
+  Solution s = MakeSolution();
+  s.status = "a *b &c !d \\\" *e";  // escaped quote and backslash inside the string
+  EXPECT_EQ(ParseSolutionJson(SolutionToJson(s), "s.json").status, s.status);
+}
+
+TEST_F(SolutionIoTest, SizesBeyondTheInputLimitsAreRefusedBeforeReading) {
+  const std::string json = SolutionToJson(MakeSolution());
+  EXPECT_NE(ParseErrorOf(Replaced(json, "\"N\": 3", "\"N\": 10001"))
+                .find("field 'N': 10001 is more than the 10000 knots a solution may have"),
+            std::string::npos);
+  EXPECT_NE(ParseErrorOf(Replaced(json, "\"nx\": 2", "\"nx\": 201"))
+                .find("field 'nx': 201 is more than the 200 states"),
+            std::string::npos);
+}
+
 TEST_F(SolutionIoTest, TruncatedFileIsNotValidJson) {
   const std::string json = SolutionToJson(MakeSolution());
   const std::string path = File("truncated.json");

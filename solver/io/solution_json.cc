@@ -109,6 +109,17 @@ std::string SolutionToJson(const Solution& s) {
     w.EndArray();
   }
 
+  const DerivativeCheckRecord& check = s.derivative_check;
+  if (check.ran) {  // status max_iterations, stalled or infeasible
+    w.Key("derivative_check").BeginObject(Layout::kInline);
+    w.Key("knots").Numbers(std::vector<double>(check.knots.begin(), check.knots.end()));
+    w.Key("agree").Bool(check.agree);
+    w.Key("worst_knot").Int(check.worst_knot);
+    w.Key("worst").String(check.worst);
+    w.Key("error_over_tolerance").Number(check.worst_ratio);
+    w.EndObject();
+  }
+
   w.Key("history").BeginArray();
   for (const OuterIterationRecord& r : s.history) {
     w.BeginObject(Layout::kInline);
@@ -202,10 +213,15 @@ class FieldReader {
     return static_cast<int>(value);
   }
 
-  // A size: an integer >= 0.
-  int Count(const Field& f) const {
+  // A size: an integer in [0, max], checked before anything is built from it; `of` names
+  // the limit ("knots") in the message.
+  int Count(const Field& f, int max, const char* of) const {
     const int value = Int(f);
     if (value < 0) Fail(f.name, "must be >= 0, found " + std::to_string(value));
+    if (value > max) {
+      Fail(f.name, std::to_string(value) + " is more than the " + std::to_string(max) + " " + of +
+                       " a solution may have (README, \"Input limits\")");
+    }
     return value;
   }
 
@@ -273,17 +289,50 @@ class FieldReader {
   std::string path_;
 };
 
+// A JSON document has no YAML anchors (&a), aliases (*a) or tags (!t) outside its strings.
+// yaml-cpp, which reads the file, would expand an alias to a shared copy, so that a few bytes
+// ("P": [*p, *p, ...]) stand for a whole matrix each and the file size no longer bounds what is
+// built from it. Returns the offset of the first such character, or npos.
+size_t FirstNonJsonMarker(const std::string& text) {
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;  // the escaped character
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '&' || c == '*' || c == '!') {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 Solution ReadSolutionJson(const std::string& path) {
-  YAML::Node document;
   if (::access(path.c_str(), F_OK) != 0) {
     throw InputError(path +
                      ": cannot read the file; check the path (dirtrel_solve writes it "
                      "as <output dir>/solution.json)");
   }
   // A regular file of bounded size: a directory, FIFO or device is an error that names it.
-  const std::string text = ReadBoundedFile(path, kMaxSolutionFileBytes, "solution file");
+  return ParseSolutionJson(ReadBoundedFile(path, kMaxSolutionFileBytes, "solution file"), path);
+}
+
+Solution ParseSolutionJson(const std::string& text, const std::string& path) {
+  const size_t marker = FirstNonJsonMarker(text);
+  if (marker != std::string::npos) {
+    throw InputError(path + ": not valid JSON: '" + text.substr(marker, 1) + "' at byte " +
+                     std::to_string(marker) +
+                     " outside a string (a YAML anchor, alias or tag); the file is damaged or "
+                     "was not written by dirtrel: regenerate it by solving again");
+  }
+  YAML::Node document;
   try {
     document = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
@@ -308,10 +357,10 @@ Solution ReadSolutionJson(const std::string& path) {
   s.robot = in.String(at("robot"));
   s.method = in.String(at("method"));
   s.integrator = in.String(at("integrator"));
-  s.N = in.Count(at("N"));
-  s.nx = in.Count(at("nx"));
-  s.nu = in.Count(at("nu"));
-  s.nw = in.Count(at("nw"));
+  s.N = in.Count(at("N"), kMaxKnots, "knots");
+  s.nx = in.Count(at("nx"), kMaxDimension, "states");
+  s.nu = in.Count(at("nu"), kMaxDimension, "inputs");
+  s.nw = in.Count(at("nw"), kMaxDimension, "disturbances");
   s.h = in.Number(at("h"));
 
   const Dim N{s.N, "N"}, N1{std::max(s.N - 1, 0), "N-1"};
@@ -383,6 +432,21 @@ Solution ReadSolutionJson(const std::string& path) {
       s.unmet_constraints.emplace_back(in.String(in.At(item, "constraint")),
                                        in.Number(in.At(item, "violation")));
     }
+  }
+
+  if (document["derivative_check"].IsDefined()) {  // optional: a solve that stalled
+    const Field check = at("derivative_check");
+    DerivativeCheckRecord& d = s.derivative_check;
+    d.ran = true;
+    const Field knots = in.At(check, "knots");
+    in.ExpectArray(knots, kAny, "knot indices");
+    for (size_t i = 0; i < knots.node.size(); ++i) {
+      d.knots.push_back(in.Int(FieldReader::At(knots, i)));
+    }
+    d.agree = in.Bool(in.At(check, "agree"));
+    d.worst_knot = in.Int(in.At(check, "worst_knot"));
+    d.worst = in.String(in.At(check, "worst"));
+    d.worst_ratio = in.Number(in.At(check, "error_over_tolerance"));
   }
 
   const Field history = at("history");

@@ -25,6 +25,10 @@
 //     "formulation_requested": "auto",      the one asked for ("" for DIRTRAN)
 //     "kkt": {"stationarity", "complementarity"},   first-order optimality at the result
 //                                           (constraints/kkt_residual.h; null: not measured)
+//     "derivative_check": {"knots", "agree", "worst_knot", "worst", "error_over_tolerance"},
+//                                           only after status max_iterations, stalled or
+//                                           infeasible: the plugin's derivatives at the result
+//                                           (solver/stall_derivative_check.h)
 //     "history": [{"iteration", "phase", "cost", "max_violation", "rho",
 //                  "inner_iterations", "step_norm", "seconds", "stationarity"}, ...]
 //   }
@@ -61,6 +65,11 @@ void WriteSolutionJson(const Solution& s, const std::string& path);
 //         "<path>: field 'x': ..." for a missing field or one of the wrong type or shape
 //         (nested fields are named like 'cost.total' or 'history[3].rho').
 Solution ReadSolutionJson(const std::string& path);
+
+// The same for the text of such a file (what ReadSolutionJson parses after reading `path`);
+// `path` stands for the file in messages. Also refuses YAML anchors, aliases and tags (yaml-cpp
+// reads the text; JSON has none) and sizes beyond the input limits (N, nx, nu, nw).
+Solution ParseSolutionJson(const std::string& text, const std::string& path);
 
 }  // namespace dirtrel
 

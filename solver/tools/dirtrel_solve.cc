@@ -234,6 +234,34 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
   }
 }
 
+// After a stall (max_iterations, stalled, infeasible): whether the plugin's derivatives agree
+// with its dynamics at the result (solver/stall_derivative_check.h). A disagreement is the
+// likelier cause of the stall, so it goes to stderr.
+void PrintDerivativeCheck(const dirtrel::Solution& s, const std::string& json) {
+  const dirtrel::DerivativeCheckRecord& c = s.derivative_check;
+  if (!c.ran) return;
+  std::vector<std::string> knots;
+  for (int k : c.knots) knots.push_back(std::to_string(k));
+  if (c.agree) {
+    std::printf(
+        "  The robot plugin's derivatives agree with central differences of its dynamics\n"
+        "  at knots %s of the result (derivative_check in %s).\n",
+        dirtrel::Join(knots).c_str(), json.c_str());
+    return;
+  }
+  std::fprintf(stderr,
+               "warning: the robot plugin's derivatives disagree with central differences of its\n"
+               "  dynamics at knot %d of the result (knots %s checked, w = 0): %s (%.2g times "
+               "the tolerance)\n"
+               "  The solver follows the plugin's Jacobian() and Hessian(), so a wrong entry "
+               "stalls it: fix the\n"
+               "  plugin and run dirtrel_check_plugin on its file (dirtrel_solve --list_robots "
+               "shows it);\n"
+               "  derivative_check in %s.\n",
+               c.worst_knot, dirtrel::Join(knots).c_str(), c.worst.c_str(), c.worst_ratio,
+               json.c_str());
+}
+
 // After status "infeasible": which constraints could not be met, and by how much.
 void PrintInfeasible(const dirtrel::Solution& s, const std::string& json) {
   constexpr size_t kListed = 10;
@@ -345,10 +373,9 @@ int Run() {
   if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
     PrintNotConvergedHint(problem, s, json);
   }
-  if (s.status == "infeasible") {
-    PrintInfeasible(s, json);
-    return kExitInfeasible;
-  }
+  if (s.status == "infeasible") PrintInfeasible(s, json);
+  PrintDerivativeCheck(s, json);
+  if (s.status == "infeasible") return kExitInfeasible;
   return s.converged ? kExitConverged : kExitNotConverged;
 }
 

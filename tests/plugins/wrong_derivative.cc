@@ -7,7 +7,9 @@
 //   f_1 = -k sin(position) - c velocity + (1 + position^2 / 10) force + push
 //
 // THE WRONG ENTRY: d f_1 / d u (row 1, column nx + 0 = 2 of the Jacobian), which Jacobian()
-// reports as (1 + position^2 / 10) + 0.5, i.e. off by kJacobianError = 0.5. Every other entry,
+// reports as (1 + position^2 / 10) + jacobian_error, i.e. off by the parameter jacobian_error
+// (default kJacobianError = 0.5; a problem file's -2 flips the entry's sign near position 0, so
+// that a solve stalls: tests/stall_derivative_check_test.cc). Every other entry,
 // the value, and the Hessian (derived by the SDK with nested Jets from Dynamics, since the model
 // has no Hessian member) are right. So a checker must report "d f[velocity] / d u[force]" and
 // nothing about the Hessian: differences of the wrong Jacobian see a constant offset, which
@@ -30,15 +32,18 @@ struct WrongDerivative {
   static std::vector<std::string> InputNames() { return {"force"}; }
   static std::vector<std::string> DisturbanceNames() { return {"push"}; }
 
-  // The error added to d f_1 / d u.
+  // The default error added to d f_1 / d u.
   static constexpr double kJacobianError = 0.5;
 
   double k = 2.0;  // stiffness, 1/s^2
   double c = 0.3;  // damping, 1/s
+  double jacobian_error = kJacobianError;
 
   static std::vector<dirtrel::sdk::Parameter<WrongDerivative>> ParameterList() {
     return {{"k", "1/s^2", "stiffness", &WrongDerivative::k, dirtrel::sdk::kNonNegative},
-            {"c", "1/s", "damping", &WrongDerivative::c, dirtrel::sdk::kNonNegative}};
+            {"c", "1/s", "damping", &WrongDerivative::c, dirtrel::sdk::kNonNegative},
+            {"jacobian_error", "1", "the error added to d f[velocity] / d u[force]",
+             &WrongDerivative::jacobian_error, dirtrel::sdk::kAnyValue}};
   }
 
   template <typename T>
@@ -58,7 +63,7 @@ struct WrongDerivative {
     const double gain = 1.0 + x[0] * x[0] / 10.0;
     const double row0[4] = {0.0, 1.0, 0.0, 0.0};
     const double row1[4] = {-k * std::cos(x[0]) + x[0] / 5.0 * u[0], -c,
-                            gain + kJacobianError,  // WRONG on purpose (true value: gain)
+                            gain + jacobian_error,  // WRONG on purpose (true value: gain)
                             1.0};
     for (int j = 0; j < 4; ++j) {
       jacobian[j] = row0[j];

@@ -14,8 +14,8 @@
 //
 //   structure     Name() is not empty; StateNames/InputNames/DisturbanceNames have nx/nu/nw
 //                 entries, none empty, no name twice in one list; NumConfigurations() is 0 or
-//                 nx/2; nx > 0, nu >= 0, nw >= 0; parameter names non-empty and unique, their
-//                 values finite
+//                 nx/2; 0 < nx <= kMaxRobotDimension, 0 <= nu, nw <= kMaxRobotDimension;
+//                 parameter names non-empty and unique, their values finite
 //   evaluation    Dynamics, Jacobian and Hessian return true and only finite numbers
 //   values        the xdot of Jacobian() and of Hessian() equal that of Dynamics()
 //   Jacobian      d f_i / d z_j  against central differences of Dynamics(), for the Jacobian
@@ -105,6 +105,13 @@ struct PluginCheckReport {
 PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples, unsigned seed,
                                          double range = kPluginSampleRange,
                                          double disturbance_range = kPluginDisturbanceRange);
+
+// The evaluation and derivative checks above at the given points z = [x; u; w] only (each of
+// nx + nu + nw entries; a point of another size is reported as a problem), after the structure
+// check. The solver runs it at the knots of an iterate where a solve stalled
+// (solver/stall_derivative_check.h).
+PluginCheckReport CheckPluginDerivativesAt(const RobotModel& robot,
+                                           const std::vector<std::vector<double>>& points);
 
 }  // namespace dirtrel
 

@@ -88,3 +88,10 @@ if(DIRTREL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# libFuzzer targets (tests/fuzz/): a build directory of its own, configured with clang++
+# (scripts/fuzz.sh builds and runs them).
+option(DIRTREL_BUILD_FUZZERS "Build the libFuzzer targets (needs clang++)" OFF)
+if(DIRTREL_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -13,16 +13,17 @@
 
 namespace dirtrel {
 
-// The text between commas, empty items kept; nothing for an empty text.
-inline std::vector<std::string> SplitList(const std::string& text) {
+// The text between separators (commas unless said otherwise), empty items kept; nothing for an
+// empty text. SplitList("mu:0:0.5", ':') -> {"mu", "0", "0.5"}.
+inline std::vector<std::string> SplitList(const std::string& text, char separator = ',') {
   std::vector<std::string> out;
   if (text.empty()) return out;
   size_t start = 0;
   while (true) {
-    const size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+    const size_t at = text.find(separator, start);
+    out.push_back(text.substr(start, at == std::string::npos ? at : at - start));
+    if (at == std::string::npos) break;
+    start = at + 1;
   }
   return out;
 }

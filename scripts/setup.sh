@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev googletest
   gnuplot-nox
   python3
+  clang libclang-rt-14-dev   # scripts/fuzz.sh: clang++ and its libFuzzer and sanitizer runtimes
 )
 
 missing=()

@@ -336,6 +336,24 @@ TEST(ProblemFileTest, AScalarOfAHundredThousandDigitsIsAnErrorNotACrash) {
   EXPECT_LT(message.size(), 400u);
 }
 
+// yaml-cpp 0.7 does not advance past a ',' that begins a document: reading every document
+// (YAML::LoadAll) of "," built empty ones until memory ran out (exit 1 with std::bad_alloc, or
+// the out-of-memory killer). Found by the problem-file fuzz target (tests/fuzz/).
+TEST(ProblemFileTest, ACommaThatBeginsTheFileIsASyntaxError) {
+  for (const std::string text : {",", " ,", ",\nrobot: pendulum\n", ", [1]"}) {
+    SCOPED_TRACE(text);
+    const std::string message = InputErrorOf([&] { ParseProblemYaml(text, "inline.yaml"); });
+    EXPECT_NE(message.find("inline.yaml:1:"), std::string::npos) << message;
+    EXPECT_NE(message.find(": YAML syntax error: ',' cannot begin a document"), std::string::npos)
+        << message;
+  }
+  // A real second document is still named as one.
+  EXPECT_NE(InputErrorOf([&] {
+              ParseProblemYaml(std::string(kMinimal) + "---\nknots: 3\n", "a.yaml");
+            }).find("a.yaml:14: a second YAML document"),
+            std::string::npos);
+}
+
 TEST(ProblemFileTest, DiagonalAndRowFormsGiveTheSameMatrix) {
   const Problem rows =
       ParseProblemYaml(Minimal("Q: {diag: [10, 1]}", "Q: [[10, 0], [0, 1]]"), "a.yaml").problem;

@@ -83,6 +83,8 @@ TEST(SimulateFlags, MalformedTextNamesTheFlag) {
       {[](SimulateFlags* f) { f->set = "m"; }, "--set: 'm' is not name=value"},
       {[](SimulateFlags* f) { f->goal = "1,x"; }, "--goal: 'x' is not a number"},
       {[](SimulateFlags* f) { f->sample_parameter = "m:1"; }, "--sample_parameter=m:1: use"},
+      {[](SimulateFlags* f) { f->sample_parameter = "m:-inf:1"; },
+       "--sample_parameter: '-inf' is not a finite number"},
       {[](SimulateFlags* f) { f->u_upper = std::string(401, ','); }, "--u_upper: 402 numbers"}};
   for (const auto& [edit, phrase] : cases) {
     SimulateFlags f = Flags();

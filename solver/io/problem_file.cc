@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "common/join.h"
@@ -719,6 +720,52 @@ Problem ParseProblem(Reader* reader, const YAML::Node& root) {
   return problem;
 }
 
+// Where each document the parser reads starts; the events themselves are not needed.
+class DocumentStart : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { mark_ = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  const YAML::Mark& mark() const { return mark_; }
+
+ private:
+  YAML::Mark mark_ = YAML::Mark::null_mark();
+};
+
+// Throws InputError if `text` holds a second document. Reads at most two documents, where
+// YAML::LoadAll reads until the parser stops: yaml-cpp 0.7 does not advance past a ',' that
+// begins a document, so LoadAll on "," built empty documents until memory ran out. A second
+// document that starts where the first did is that case, reported as the syntax error it is.
+void CheckSingleDocument(const std::string& text, const std::string& source_name) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStart first, second;
+  if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second)) return;
+  const YAML::Mark& at = second.mark();
+  const std::string where = source_name + (at.is_null() ? "" : ":" + std::to_string(at.line + 1));
+  if (!at.is_null() && !first.mark().is_null() && at.pos <= first.mark().pos) {
+    const std::string token = at.pos >= 0 && static_cast<size_t>(at.pos) < text.size()
+                                  ? std::string(1, text[static_cast<size_t>(at.pos)])
+                                  : std::string("end of file");
+    throw InputError(where + ":" + std::to_string(at.column + 1) + ": YAML syntax error: '" +
+                     token +
+                     "' cannot begin a document; fix the YAML at that position (check "
+                     "indentation, brackets, colons)");
+  }
+  throw InputError(where +
+                   ": a second YAML document (after '---'); a problem file is one document: "
+                   "remove the '---' line and merge or delete what follows it");
+}
+
 }  // namespace
 
 ProblemFile ParseProblemYaml(const std::string& text, const std::string& source_name) {
@@ -726,15 +773,9 @@ ProblemFile ParseProblemYaml(const std::string& text, const std::string& source_
   Reader reader(source_name, &file.lines);
   YAML::Node root;
   try {
-    // Every document, so that a second one (after '---') is an error, not silently ignored.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YAML::Mark mark = documents[1].Mark();
-      throw InputError(source_name + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1)) +
-                       ": a second YAML document (after '---'); a problem file is one "
-                       "document: remove the '---' line and merge or delete what follows it");
-    }
-    if (!documents.empty()) root = documents[0];
+    // At most one document: a second one (after '---') is an error, not silently ignored.
+    CheckSingleDocument(text, source_name);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg +

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "common/split_list.h"
 #include "solver/error.h"
 #include "solver/io/parse_number.h"
 
@@ -30,12 +31,7 @@ std::vector<double> SweepRange::Values() const {
 }
 
 SweepRange ParseSweepRange(const std::string& text, const std::string& what) {
-  std::vector<std::string> parts;
-  size_t start = 0;
-  for (size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1) {
-    parts.push_back(text.substr(start, colon - start));
-  }
-  parts.push_back(text.substr(start));
+  const std::vector<std::string> parts = SplitList(text, ':');
   const std::string usage = what + "=" + text + ": use name:start:stop:step, e.g. " + what +
                             "=mu:0:0.5:0.001";
   if (parts.size() != 4 || parts[0].empty()) throw InputError(usage);

@@ -11,21 +11,12 @@
 #include "solver/error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/json_writer.h"
-#include "solver/io/parse_number.h"
 #include "solver/simulation/disturbance_signal.h"
 #include "solver/simulation/funnel_coverage.h"
 #include "solver/simulation/funnel_plot.h"
 
 namespace dirtrel {
 namespace {
-
-double ParseBound(const std::string& text) {
-  double v = 0.0;
-  if (!ParseNumber(text, &v)) {
-    throw InputError("--sample_parameter: '" + text + "' is not a number");
-  }
-  return v;
-}
 
 // The largest numerical rank of the plan's E_i (eigenvalues above 1e-10 of the largest).
 int MaxRank(const std::vector<Eigen::MatrixXd>& E) {
@@ -82,27 +73,6 @@ void ReportCoverage(const SimulationCase& c, const std::vector<Eigen::MatrixXd>&
 }
 
 }  // namespace
-
-SampleSpec ParseSampleSpec(const std::string& text, int samples) {
-  SampleSpec spec;
-  if (samples < 0) throw InputError("--samples must be positive");
-  if (text.empty()) return spec;
-  std::vector<std::string> parts;
-  size_t start = 0;
-  for (size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1) {
-    parts.push_back(text.substr(start, colon - start));
-  }
-  parts.push_back(text.substr(start));
-  if (parts.size() != 3 || parts[0].empty()) {
-    throw InputError("--sample_parameter=" + text + ": use name:lo:hi, e.g. m:0.8:1.2");
-  }
-  spec.parameter = parts[0];
-  spec.lo = ParseBound(parts[1]);
-  spec.hi = ParseBound(parts[2]);
-  if (!(spec.hi >= spec.lo)) throw InputError("--sample_parameter: hi must not be below lo");
-  if (samples == 0) throw InputError("--sample_parameter needs --samples=N (e.g. 25)");
-  return spec;
-}
 
 void RunSampleMode(const std::vector<SimulationCase>& cases, const SimulationSettings& settings) {
   const SimulateOptions& o = settings.options;

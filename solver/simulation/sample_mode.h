@@ -20,11 +20,6 @@
 
 namespace dirtrel {
 
-// `text` is name:lo:hi (e.g. m:0.8:1.2) or "" (no parameter sampled); `samples` is the sample
-// count it goes with. @throws InputError for samples < 0, a malformed text, hi < lo, or a
-// sampled parameter without samples.
-SampleSpec ParseSampleSpec(const std::string& text, int samples);
-
 // Runs the samples of every case and writes the outputs into options.out.
 void RunSampleMode(const std::vector<SimulationCase>& cases, const SimulationSettings& settings);
 

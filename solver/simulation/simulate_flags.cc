@@ -16,7 +16,7 @@
 #include "solver/simulation/disturbance_spec.h"
 #include "solver/simulation/parameter_sweep.h"
 #include "solver/simulation/plant_parameters.h"
-#include "solver/simulation/sample_mode.h"
+#include "solver/simulation/sample_spec.h"
 
 namespace dirtrel {
 namespace {

@@ -19,14 +19,9 @@
 #include "solver/simulation/disturbance_spec.h"
 #include "solver/simulation/parameter_sweep.h"
 #include "solver/simulation/plant_parameters.h"
+#include "solver/simulation/sample_spec.h"
 
 namespace dirtrel {
-
-// A parameter drawn uniformly per funnel sample, name:lo:hi.
-struct SampleSpec {
-  std::string parameter;  // empty: no parameter is sampled
-  double lo = 0.0, hi = 0.0;
-};
 
 struct SimulateOptions {
   std::vector<std::string> solutions;  // solution.json files, simulated under equal conditions

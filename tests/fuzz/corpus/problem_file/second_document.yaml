@@ -1,0 +1,4 @@
+robot: pendulum
+knots: 5
+---
+robot: cartpole

@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -19,46 +18,23 @@
 #include "solver/input_limits.h"
 #include "solver/io/problem_file.h"
 #include "solver/problem_validation.h"
+#include "tests/support/input_error.h"
+#include "tests/support/minimal_problem.h"
 #include "tests/support/run_command.h"
 
 namespace dirtrel {
 namespace {
 
-const char kProblem[] = R"(robot: pendulum
-knots: 51
-time: {min: 1.0, max: 4.0}
-x0: [0, 0]
-goal: [pi, 0]
-lqr:
-  Q: {diag: [10, 1]}
-  R: [[0.1]]
-  QN: {diag: [100, 100]}
-)";
-
-// kProblem with `from` replaced by `to`.
-std::string With(const std::string& from, const std::string& to) {
-  std::string text = kProblem;
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing_support::InputErrorOf;
+// The valid pendulum problem (tests/support/minimal_problem.h), and it with one text replaced.
+constexpr const char* kProblem = testing_support::kMinimalProblem;
+constexpr auto With = &testing_support::MinimalProblemWith;
 
 // "[0, 0, ..., 0]" with n entries.
 std::string List(int n, const std::string& entry = "0") {
   std::string out = "[";
   for (int i = 0; i < n; ++i) out += (i ? ", " : "") + entry;
   return out + "]";
-}
-
-std::string InputErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
 }
 
 std::string ParseError(const std::string& text) {
@@ -83,7 +59,7 @@ TEST(ListBounds, HugeDiagonalIsAnErrorNotADenseMatrix) {
   const std::string message =
       ParseError(With("Q: {diag: [10, 1]}", "Q: {diag: " + List(250000) + "}"));
   ExpectHas(message,
-            "big.yaml:7: field 'lqr.Q.diag': has 250000 entries, more than the 200 "
+            "big.yaml:11: field 'lqr.Q.diag': has 250000 entries, more than the 200 "
             "states, inputs or disturbances a robot may have");
 }
 
@@ -94,8 +70,8 @@ TEST(ListBounds, VectorsRowsAndRowLengthsAreBounded) {
             "field 'lqr.R': has 201 rows, more than the 200");
   ExpectHas(ParseError(With("R: [[0.1]]", "R: [" + List(kMaxDimension + 1) + "]")),
             "field 'lqr.R[0]': has 201 entries, more than the 200");
-  ExpectHas(ParseError(std::string(kProblem) + "constraints: {state_bounds: {lower: " + List(300) +
-                       "}}\n"),
+  ExpectHas(ParseError(With("input_bounds: {lower: [-3], upper: [3]}",
+                            "state_bounds: {lower: " + List(300) + "}")),
             "field 'constraints.state_bounds.lower': has 300 entries");
   // At the bound the parser builds the list; the robot's own dimension decides, and the message
   // says what it expects.
@@ -104,11 +80,11 @@ TEST(ListBounds, VectorsRowsAndRowLengthsAreBounded) {
 }
 
 TEST(ListBounds, ObstaclesAndParametersAreBounded) {
-  std::string obstacles = "constraints:\n  obstacles:\n";
+  std::string obstacles = "obstacles:\n";
   for (int k = 0; k <= kMaxObstacles; ++k) {
     obstacles += "    - {center: [0.5, 0.2], radius: 0.1, states: [0, 1]}\n";
   }
-  ExpectHas(ParseError(std::string(kProblem) + obstacles),
+  ExpectHas(ParseError(With("input_bounds: {lower: [-3], upper: [3]}", obstacles)),
             "field 'constraints.obstacles': has 101 obstacles, more than the 100");
   // Six 200 x 200 diagonal matrices are 240000 values, over kMaxParameterValues = 200000.
   std::string parameters = "parameters:\n";
@@ -151,7 +127,7 @@ TEST(ListBounds, SolverRejectsAHugeListWithExitTwo) {
       testing::RunCommand(testing::Tool("dirtrel_solve") + " --problem=" + path +
                           " --noplot --out=" + path + ".out 2>&1");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  ExpectHas(r.output, path + ":7: field 'lqr.Q.diag': has 250000 entries");
+  ExpectHas(r.output, path + ":11: field 'lqr.Q.diag': has 250000 entries");
 }
 
 }  // namespace

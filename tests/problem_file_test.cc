@@ -22,6 +22,8 @@
 #include "solver/problem.h"
 #include "solver/problem_defaults.h"
 #include "solver/problem_validation.h"
+#include "tests/support/input_error.h"
+#include "tests/support/minimal_problem.h"
 
 namespace dirtrel {
 namespace {
@@ -49,41 +51,10 @@ int LineOf(const std::string& path, const std::string& needle) {
   return 0;
 }
 
-// The message of the InputError that `action` throws; a test failure if it throws nothing.
-std::string InputErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
-
-// A valid pendulum problem to derive inline cases from.
-const char kMinimal[] = R"(robot: pendulum
-knots: 51
-time: {min: 1.0, max: 4.0}
-x0: [0, 0]
-goal: [pi, 0]
-constraints:
-  input_bounds: {lower: [-3], upper: [3]}
-costs:
-  minimum_time: 1.0
-lqr:
-  Q: {diag: [10, 1]}
-  R: [[0.1]]
-  QN: {diag: [100, 100]}
-)";
-
-// kMinimal with the first occurrence of `from` replaced by `to`.
-std::string Minimal(const std::string& from, const std::string& to) {
-  std::string text = kMinimal;
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing_support::InputErrorOf;
+// The valid pendulum problem (tests/support/minimal_problem.h), and it with one text replaced.
+constexpr const char* kMinimal = testing_support::kMinimalProblem;
+constexpr auto Minimal = &testing_support::MinimalProblemWith;
 
 // Parses `text` and validates it against the pendulum plugin.
 void ParseAndValidatePendulum(const std::string& text) {

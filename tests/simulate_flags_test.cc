@@ -12,6 +12,7 @@
 #include "solver/error.h"
 #include "solver/problem.h"
 #include "solver/simulation/closed_loop_simulator.h"
+#include "tests/support/input_error.h"
 #include "tests/support/run_command.h"
 
 namespace dirtrel {
@@ -24,13 +25,7 @@ SimulateFlags Flags() {
 }
 
 std::string ErrorOf(const SimulateFlags& f) {
-  try {
-    ParseSimulateFlags(f);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
+  return testing_support::InputErrorOf([&] { ParseSimulateFlags(f); });
 }
 
 TEST(SimulateFlags, EachFlagGoesThroughItsParser) {

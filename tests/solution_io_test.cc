@@ -26,6 +26,7 @@
 #include "solver/io/solution_json.h"
 #include "solver/io/trajectory_csv.h"
 #include "solver/solution.h"
+#include "tests/support/input_error.h"
 
 namespace dirtrel {
 namespace {
@@ -403,13 +404,7 @@ TEST_F(SolutionIoTest, IllShapedFieldIsNamed) {
 
 // The message of the InputError that parsing `json` throws ("" and a failure if none).
 std::string ParseErrorOf(const std::string& json) {
-  try {
-    ParseSolutionJson(json, "s.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
+  return testing_support::InputErrorOf([&] { ParseSolutionJson(json, "s.json"); });
 }
 
 // `json` with the first `from` replaced by `to`.

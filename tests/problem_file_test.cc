@@ -22,6 +22,8 @@
 #include "solver/problem.h"
 #include "solver/problem_defaults.h"
 #include "solver/problem_validation.h"
+#include "tests/support/input_error.h"
+#include "tests/support/minimal_problem.h"
 
 namespace dirtrel {
 namespace {
@@ -49,41 +51,10 @@ int LineOf(const std::string& path, const std::string& needle) {
   return 0;
 }
 
-// The message of the InputError that `action` throws; a test failure if it throws nothing.
-std::string InputErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
-
-// A valid pendulum problem to derive inline cases from.
-const char kMinimal[] = R"(robot: pendulum
-knots: 51
-time: {min: 1.0, max: 4.0}
-x0: [0, 0]
-goal: [pi, 0]
-constraints:
-  input_bounds: {lower: [-3], upper: [3]}
-costs:
-  minimum_time: 1.0
-lqr:
-  Q: {diag: [10, 1]}
-  R: [[0.1]]
-  QN: {diag: [100, 100]}
-)";
-
-// kMinimal with the first occurrence of `from` replaced by `to`.
-std::string Minimal(const std::string& from, const std::string& to) {
-  std::string text = kMinimal;
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing_support::InputErrorOf;
+// The valid pendulum problem (tests/support/minimal_problem.h), and it with one text replaced.
+constexpr const char* kMinimal = testing_support::kMinimalProblem;
+constexpr auto Minimal = &testing_support::MinimalProblemWith;
 
 // Parses `text` and validates it against the pendulum plugin.
 void ParseAndValidatePendulum(const std::string& text) {
@@ -320,6 +291,38 @@ TEST(ProblemFileTest, OtherWordsAreNotNumbers) {
               std::string::npos)
         << message;
   }
+}
+
+// A scalar as long as the file allows: before, the number parser's std::regex overflowed the
+// stack on it (SIGSEGV, exit 139). The message shows only its start.
+TEST(ProblemFileTest, AScalarOfAHundredThousandDigitsIsAnErrorNotACrash) {
+  const std::string digits(200000, '1');
+  const std::string message = InputErrorOf([&] {
+    ParseProblemYaml(Minimal("x0: [0, 0]", "x0: [" + digits + ", 0]"), "inline.yaml");
+  });
+  EXPECT_NE(message.find("inline.yaml:4: field 'x0[0]': '" + digits.substr(0, 40) +
+                         "...' (200000 characters) is not a number"),
+            std::string::npos)
+      << message.substr(0, 300);
+  EXPECT_LT(message.size(), 400u);
+}
+
+// yaml-cpp 0.7 does not advance past a ',' that begins a document: reading every document
+// (YAML::LoadAll) of "," built empty ones until memory ran out (exit 1 with std::bad_alloc, or
+// the out-of-memory killer). Found by the problem-file fuzz target (tests/fuzz/).
+TEST(ProblemFileTest, ACommaThatBeginsTheFileIsASyntaxError) {
+  for (const std::string text : {",", " ,", ",\nrobot: pendulum\n", ", [1]"}) {
+    SCOPED_TRACE(text);
+    const std::string message = InputErrorOf([&] { ParseProblemYaml(text, "inline.yaml"); });
+    EXPECT_NE(message.find("inline.yaml:1:"), std::string::npos) << message;
+    EXPECT_NE(message.find(": YAML syntax error: ',' cannot begin a document"), std::string::npos)
+        << message;
+  }
+  // A real second document is still named as one.
+  EXPECT_NE(InputErrorOf([&] {
+              ParseProblemYaml(std::string(kMinimal) + "---\nknots: 3\n", "a.yaml");
+            }).find("a.yaml:14: a second YAML document"),
+            std::string::npos);
 }
 
 TEST(ProblemFileTest, DiagonalAndRowFormsGiveTheSameMatrix) {

@@ -33,6 +33,7 @@ install(TARGETS dirtrel_plugin_sdk dirtrel_plugin_check EXPORT dirtrelTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/dirtrel/robot_model.h include/dirtrel/robot_configuration.h
+              include/dirtrel/robot_outputs.h
               include/dirtrel/plugin_exports.h include/dirtrel/sdk.h include/dirtrel/constant.h
               include/dirtrel/plugin_check.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dirtrel)

@@ -21,11 +21,17 @@ namespace fs = boost::filesystem;
 constexpr const char* kPluginPrefix = "dirtrel_robot_";
 constexpr const char* kPluginExtension = ".so";
 
-// Keeps the library alive until after the model is destroyed (members are destroyed in reverse
-// order of declaration: model first, then library).
-struct LoadedRobot {
+// The deleter of every robot the loader hands out: it destroys the model, then lets go of the
+// library, so the library stays loaded while the model lives. It also carries the robot's
+// outputs (dirtrel/robot_outputs.h), which RobotOutputsOf finds with std::get_deleter.
+struct PluginRobotDeleter {
   std::shared_ptr<boost::dll::shared_library> library;
-  std::unique_ptr<RobotModel> model;
+  const RobotOutputs* outputs = nullptr;  // owned by the model; nullptr: none
+  void operator()(RobotModel* model) {
+    delete model;
+    outputs = nullptr;
+    library.reset();
+  }
 };
 
 std::vector<std::string> Split(const std::string& list) {
@@ -122,25 +128,40 @@ std::shared_ptr<RobotModel> LoadRobotFromFile(const std::string& path,
                       std::to_string(kRobotAbiVersion) +
                       ". Rebuild the plugin against this dirtrel's headers.");
   }
-  auto loaded = std::make_shared<LoadedRobot>();
-  loaded->library = library;
+  std::unique_ptr<RobotModel> model;
   if (configuration.empty()) {
-    loaded->model = library->get_alias<CreateRobotFunction>(kCreateRobotSymbol)();
+    model = library->get_alias<CreateRobotFunction>(kCreateRobotSymbol)();
   } else if (!library->has(kCreateConfiguredRobotSymbol)) {
     throw PluginError("robot plugin '" + path + "' takes no model file or options (it does " +
                       "not export '" + kCreateConfiguredRobotSymbol + "'). Write robot: " +
                       "<name> without file: or other keys.");
   } else {
     std::string error;
-    loaded->model = library->get_alias<CreateConfiguredRobotFunction>(
-        kCreateConfiguredRobotSymbol)(configuration, &error);
-    if (!loaded->model) throw PluginError("robot plugin '" + path + "': " + error);
+    model = library->get_alias<CreateConfiguredRobotFunction>(kCreateConfiguredRobotSymbol)(
+        configuration, &error);
+    if (!model) throw PluginError("robot plugin '" + path + "': " + error);
   }
-  if (!loaded->model) {
+  if (!model) {
     throw PluginError("robot plugin '" + path + "': its factory returned no robot");
   }
-  RobotModel* model = loaded->model.get();
-  return std::shared_ptr<RobotModel>(std::move(loaded), model);  // aliasing: owns `loaded`
+  PluginRobotDeleter deleter{library};
+  if (library->has(kRobotOutputsSymbol)) {
+    deleter.outputs = library->get_alias<RobotOutputsFunction>(kRobotOutputsSymbol)(*model);
+  }
+  // The deleter (and with it the library) moves into the control block.
+  return std::shared_ptr<RobotModel>(model.release(), std::move(deleter));
+}
+
+std::shared_ptr<const RobotOutputs> RobotOutputsOf(const std::shared_ptr<const RobotModel>& robot) {
+  if (!robot) return nullptr;
+  const RobotOutputs* outputs = nullptr;
+  if (const auto* deleter = std::get_deleter<PluginRobotDeleter>(robot)) {
+    outputs = deleter->outputs;
+  } else {
+    outputs = dynamic_cast<const RobotOutputs*>(robot.get());  // a robot built in this program
+  }
+  if (outputs == nullptr || outputs->Outputs().empty()) return nullptr;
+  return std::shared_ptr<const RobotOutputs>(robot, outputs);  // keeps the robot alive
 }
 
 std::shared_ptr<RobotModel> LoadRobot(const std::string& name,

@@ -18,6 +18,7 @@
 
 #include "dirtrel/robot_configuration.h"
 #include "dirtrel/robot_model.h"
+#include "dirtrel/robot_outputs.h"
 
 namespace dirtrel {
 
@@ -55,6 +56,12 @@ std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
 std::shared_ptr<RobotModel> LoadRobot(const std::string& name,
                                       const std::vector<std::string>& search_path,
                                       const RobotConfiguration& configuration);
+
+// The task-space outputs of `robot` (dirtrel/robot_outputs.h), sharing its ownership, or
+// nullptr when it has none: a plugin that does not export dirtrel_robot_outputs_v1 (one built
+// before outputs existed, or without any), or whose list is empty. For a robot this loader
+// made, the plugin's own symbol says; for one built in this program (tests), its class.
+std::shared_ptr<const RobotOutputs> RobotOutputsOf(const std::shared_ptr<const RobotModel>& robot);
 
 struct RobotListing {
   std::string name;

@@ -64,8 +64,9 @@ struct Evaluation {
 
 class Checker {
  public:
-  Checker(const RobotModel& robot, PluginCheckReport* report)
+  Checker(const RobotModel& robot, const RobotOutputs* outputs, PluginCheckReport* report)
       : robot_(robot),
+        outputs_(outputs),
         report_(report),
         namer_(robot),
         nx_(robot.NumStates()),
@@ -103,8 +104,28 @@ class Checker {
       }
     }
     CheckNames("Parameters()", parameter_names);
+    if (outputs_ != nullptr) {
+      output_info_ = outputs_->Outputs();
+      std::vector<std::string> output_names;
+      for (const OutputInfo& o : output_info_) {
+        output_names.push_back(o.name);
+        if (o.size <= 0) {
+          Problem("output '" + o.name + "' has size " + std::to_string(o.size) +
+                  "; an output needs at least one component");
+        }
+      }
+      CheckNames("Outputs()", output_names);
+      report_->outputs = static_cast<int>(output_info_.size());
+    }
     report_->structure_problems = static_cast<int>(report_->problems.size());
-    return true;
+    return OutputSizesValid();  // outputs of size <= 0 cannot be evaluated
+  }
+
+  // Every output of the robot at the state x of z (outputs depend on x only).
+  void CheckOutputs(const std::vector<double>& z) {
+    if (outputs_ == nullptr) return;
+    const std::string where = " at x = " + Vector(z.data(), nx_);
+    for (int k = 0; k < static_cast<int>(output_info_.size()); ++k) CheckOutput(k, z, where);
   }
 
   // All checks at z = [x; u; w].
@@ -189,6 +210,87 @@ class Checker {
                           namer_.Input(j) + " d " + namer_.Input(k) + " = " + FormatNumber(hjk) +
                           " but d^2 " + namer_.Output(i) + " / d " + namer_.Input(k) + " d " +
                           namer_.Input(j) + " = " + FormatNumber(hkj) + where;
+                 });
+        }
+      }
+    }
+  }
+
+  void CheckOutput(int k, const std::vector<double>& z, const std::string& where) {
+    const OutputInfo& info = output_info_[k];
+    const int m = info.size;
+    const size_t nj = static_cast<size_t>(m) * nx_;
+    std::vector<double> y(m), jy(m), hy(m), jac(nj), hjac(nj), hess(nj * nx_);
+    const double* x = z.data();
+    const bool ok = outputs_->Output(k, x, y.data()) && AllFinite(y);
+    const bool jok =
+        outputs_->OutputJacobian(k, x, jy.data(), jac.data()) && AllFinite(jy) && AllFinite(jac);
+    const bool hok = outputs_->OutputHessian(k, x, hy.data(), hjac.data(), hess.data()) &&
+                     AllFinite(hy) && AllFinite(hjac) && AllFinite(hess);
+    const std::string name = "output '" + info.name + "'";
+    if (!ok || !jok || !hok) {
+      Problem(std::string(!ok    ? "Output()"
+                          : !jok ? "OutputJacobian()"
+                                 : "OutputHessian()") +
+              " of " + name + " returned false or a non-finite value" + where);
+      return;
+    }
+    auto component = [&](int i) { return info.name + "[" + std::to_string(i) + "]"; };
+    for (int i = 0; i < m; ++i) {
+      Consistency(jy[i], y[i], "y " + component(i) + " of OutputJacobian() vs Output()", where);
+      Consistency(hy[i], y[i], "y " + component(i) + " of OutputHessian() vs Output()", where);
+    }
+    for (int l = 0; l < nx_; ++l) {
+      const double step = 1e-6 * std::max(1.0, std::abs(z[l]));
+      std::vector<double> xp(z.begin(), z.begin() + nx_), xm = xp;
+      xp[l] += step;
+      xm[l] -= step;
+      std::vector<double> yp(m), ym(m), jp(nj), jm(nj), scratch(m);
+      if (!outputs_->Output(k, xp.data(), yp.data()) ||
+          !outputs_->Output(k, xm.data(), ym.data()) ||
+          !outputs_->OutputJacobian(k, xp.data(), scratch.data(), jp.data()) ||
+          !outputs_->OutputJacobian(k, xm.data(), scratch.data(), jm.data()) || !AllFinite(yp) ||
+          !AllFinite(ym) || !AllFinite(jp) || !AllFinite(jm)) {
+        Problem(name + " failed or returned a non-finite value next to the sample point (moving " +
+                namer_.Input(l) + " by +-" + FormatNumber(step) + ")" + where);
+        continue;
+      }
+      for (int i = 0; i < m; ++i) {
+        const double numeric = (yp[i] - ym[i]) / (2 * step);
+        const size_t il = static_cast<size_t>(i) * nx_ + l;
+        for (const bool of_hessian : {false, true}) {
+          const double analytic = of_hessian ? hjac[il] : jac[il];
+          Record(RelativeError(analytic, numeric), kPluginJacobianTolerance,
+                 &report_->max_output_jacobian_error, &report_->worst_output_jacobian, [&] {
+                   return "d " + component(i) + " / d " + namer_.Input(l) +
+                          (of_hessian ? " (the Jacobian of OutputHessian())" : "") + ": analytic " +
+                          FormatNumber(analytic) + " vs numeric " + FormatNumber(numeric) + where;
+                 });
+        }
+        for (int j = 0; j < nx_; ++j) {
+          const size_t ij = static_cast<size_t>(i) * nx_ + j;
+          const double numeric2 = (jp[ij] - jm[ij]) / (2 * step);
+          const double analytic2 = hess[ij * nx_ + l];
+          Record(RelativeError(analytic2, numeric2), kPluginHessianTolerance,
+                 &report_->max_output_hessian_error, &report_->worst_output_hessian, [&] {
+                   return "d^2 " + component(i) + " / d " + namer_.Input(j) + " d " +
+                          namer_.Input(l) + ": analytic " + FormatNumber(analytic2) +
+                          " vs numeric (central differences of OutputJacobian()) " +
+                          FormatNumber(numeric2) + where;
+                 });
+        }
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < nx_; ++j) {
+        for (int l = j + 1; l < nx_; ++l) {
+          const double hjl = hess[(static_cast<size_t>(i) * nx_ + j) * nx_ + l];
+          const double hlj = hess[(static_cast<size_t>(i) * nx_ + l) * nx_ + j];
+          Record(RelativeError(hjl, hlj), kPluginConsistencyTolerance, &report_->max_symmetry_error,
+                 &report_->worst_symmetry, [&] {
+                   return "output Hessian not symmetric: d^2 " + component(i) + " / d " +
+                          namer_.Input(j) + " d " + namer_.Input(l) + " = " + FormatNumber(hjl) +
+                          " but swapped " + FormatNumber(hlj) + where;
                  });
         }
       }
@@ -324,7 +426,17 @@ class Checker {
     return ok;
   }
 
+  // The outputs can be evaluated only when every size is positive.
+  bool OutputSizesValid() const {
+    for (const OutputInfo& o : output_info_) {
+      if (o.size <= 0) return false;
+    }
+    return true;
+  }
+
   const RobotModel& robot_;
+  const RobotOutputs* outputs_;
+  std::vector<OutputInfo> output_info_;
   PluginCheckReport* report_;
   Namer namer_;
   const int nx_, nu_, nw_, nz_;
@@ -339,6 +451,10 @@ std::string PluginCheckReport::Summary() const {
     << kPluginJacobianTolerance << "), Hessian " << max_hessian_error << " (tolerance "
     << kPluginHessianTolerance << "), symmetry " << max_symmetry_error << ", consistency "
     << max_consistency_error << " (tolerance " << kPluginConsistencyTolerance << ")";
+  if (outputs > 0) {
+    s << "; " << outputs << " outputs: Jacobian " << max_output_jacobian_error << ", Hessian "
+      << max_output_hessian_error;
+  }
   if (!worst.empty()) s << "\n  worst: " << worst;
   for (const auto& p : problems) s << "\n  problem: " << p;
   return s.str();
@@ -346,9 +462,15 @@ std::string PluginCheckReport::Summary() const {
 
 PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples, unsigned seed,
                                          double range, double disturbance_range) {
+  return CheckPluginDerivatives(robot, nullptr, samples, seed, range, disturbance_range);
+}
+
+PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, const RobotOutputs* outputs,
+                                         int samples, unsigned seed, double range,
+                                         double disturbance_range) {
   PluginCheckReport report;
   report.robot = robot.Name();
-  Checker checker(robot, &report);
+  Checker checker(robot, outputs, &report);
   if (!checker.CheckStructure()) return report;
   const int nx = checker.nx(), nu = checker.nu(), nw = checker.nw();
   std::mt19937 rng(seed);
@@ -358,6 +480,7 @@ PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples, u
     std::vector<double> z(nx + nu + nw);
     for (int j = 0; j < nx + nu + nw; ++j) z[j] = j < nx + nu ? entry(rng) : disturbance(rng);
     checker.CheckPoint(z);
+    checker.CheckOutputs(z);
     std::fill(z.begin() + nx + nu, z.end(), 0.0);
     checker.CheckPoint(z);
   }

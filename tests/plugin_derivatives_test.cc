@@ -59,10 +59,58 @@ TEST(PluginDerivativesTest, EveryPluginPassesTheDerivativeCheck) {
       ADD_FAILURE() << e.what();
       continue;
     }
-    const PluginCheckReport report = CheckPluginDerivatives(*robot, kSamples, kSeed);
+    const auto outputs = RobotOutputsOf(robot);
+    const PluginCheckReport report = CheckPluginDerivatives(*robot, outputs.get(), kSamples, kSeed);
     EXPECT_TRUE(report.ok()) << report.Summary();
     EXPECT_EQ(report.points, 2 * kSamples);
+    EXPECT_EQ(report.outputs, outputs ? static_cast<int>(outputs->Outputs().size()) : 0);
   }
+}
+
+// Outputs are optional (dirtrel/robot_outputs.h): the SDK's pendulum and the urdf plugin export
+// them; the linear plugin, written by hand with DIRTREL_EXPORT_ROBOT only as every plugin was
+// before outputs existed, still loads and has none.
+TEST(PluginDerivativesTest, OutputsAreOptional) {
+  const std::string dir = DIRTREL_PLUGIN_DIR;
+  const auto pendulum = RobotOutputsOf(LoadRobotFromFile(dir + "/dirtrel_robot_pendulum.so"));
+  ASSERT_NE(pendulum, nullptr);
+  ASSERT_EQ(pendulum->Outputs().size(), 2u);
+  EXPECT_EQ(pendulum->Outputs()[0].name, "bob.position");
+  // theta = pi/2 (horizontal), thetadot = 2: bob at (lc, 0), moving at lc * 2 straight up.
+  const double x[2] = {std::acos(-1.0) / 2, 2.0};
+  double y[2], v[2];
+  ASSERT_TRUE(pendulum->Output(0, x, y));
+  ASSERT_TRUE(pendulum->Output(1, x, v));
+  // lc = 0.5; cos(pi/2) is 6e-17, not 0: 1e-15 absolute.
+  EXPECT_NEAR(y[0], 0.5, 1e-15);
+  EXPECT_NEAR(y[1], 0.0, 1e-15);
+  EXPECT_NEAR(v[0], 0.0, 1e-15);
+  EXPECT_NEAR(v[1], 1.0, 1e-15);
+  EXPECT_FALSE(pendulum->Output(2, x, y)) << "no output 2";
+  const auto linear = LoadRobotFromFile(dir + "/dirtrel_robot_linear.so");
+  EXPECT_EQ(RobotOutputsOf(linear), nullptr);
+  EXPECT_EQ(CheckPluginDerivatives(*linear, nullptr, 2, kSeed).outputs, 0);
+}
+
+TEST(PluginDerivativesTest, CatchesTheWrongOutputDerivativePlugin) {
+  const auto robot = LoadRobotFromFile(std::string(DIRTREL_TEST_PLUGIN_DIR) +
+                                       "/dirtrel_robot_wrong_output_derivative.so");
+  const auto outputs = RobotOutputsOf(robot);
+  ASSERT_NE(outputs, nullptr);
+  const PluginCheckReport report = CheckPluginDerivatives(*robot, outputs.get(), kSamples, kSeed);
+  EXPECT_FALSE(report.ok()) << "d tip[1] / d velocity is off by 0.5 and went unnoticed";
+  EXPECT_FALSE(report.output_jacobian_ok());
+  // The error is exactly 0.5 against a true derivative |position| <= 1.5: relative to
+  // max(1, |position|), between 0.5 / 1.5 and 0.5 (plus rounding of the differences).
+  EXPECT_GT(report.max_output_jacobian_error, 0.3);
+  EXPECT_LT(report.max_output_jacobian_error, 0.51);
+  // The added term is linear: the output Hessian and the dynamics are right.
+  EXPECT_TRUE(report.output_hessian_ok()) << report.Summary();
+  EXPECT_TRUE(report.jacobian_ok() && report.hessian_ok()) << report.Summary();
+  EXPECT_NE(report.worst.find("d tip[1] / d x[velocity]: analytic"), std::string::npos)
+      << report.worst;
+  // Without the outputs the same plugin passes: the dynamics are right.
+  EXPECT_TRUE(CheckPluginDerivatives(*robot, kSamples, kSeed).ok());
 }
 
 TEST(PluginDerivativesTest, CatchesTheWrongDerivativePlugin) {

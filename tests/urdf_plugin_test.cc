@@ -137,11 +137,16 @@ TEST(UrdfPluginTest, ConfiguredRobotsPassTheDerivativeCheck) {
         {"iiwa14.urdf", "weight_link", 5}}) {
     SCOPED_TRACE(file);
     const auto robot = LoadRobotFromFile(kUrdfPlugin, Configuration(file, frame));
+    const auto outputs = RobotOutputsOf(robot);
+    ASSERT_NE(outputs, nullptr);
     const PluginCheckReport report =
-        CheckPluginDerivatives(*robot, samples, 20240611);
+        CheckPluginDerivatives(*robot, outputs.get(), samples, 20240611);
     EXPECT_TRUE(report.ok()) << report.Summary();
-    std::printf("%s: Jacobian error %.2e, Hessian error %.2e\n", file.c_str(),
-                report.max_jacobian_error, report.max_hessian_error);
+    // Two outputs (position, velocity) per link.
+    EXPECT_EQ(report.outputs, file == "pendulum.urdf" ? 6 : 24);
+    std::printf("%s: Jacobian error %.2e, Hessian error %.2e, outputs %.2e / %.2e\n", file.c_str(),
+                report.max_jacobian_error, report.max_hessian_error,
+                report.max_output_jacobian_error, report.max_output_hessian_error);
   }
 }
 

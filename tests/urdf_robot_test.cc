@@ -136,19 +136,32 @@ Eigen::Isometry3d Origin(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy)
 // g_j(q) = dV/dq_j = -sum_{k >= j} m_k gravity . (z_j x (c_k - o_j)), the payload (at the
 // flange + 0.011 m along the flange's z, which the rpy (pi, pi, pi) leaves pointing along link
 // 7's z) included with link 7.
+struct HandKinematics {
+  std::vector<Eigen::Vector3d> origin, axis, com;  // joints 1..7; links 1..7 and the payload
+};
+
+HandKinematics HandForwardKinematics(const Eigen::VectorXd& q) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  HandKinematics k{std::vector<Eigen::Vector3d>(7), std::vector<Eigen::Vector3d>(7),
+                   std::vector<Eigen::Vector3d>(8)};
+  for (int j = 0; j < 7; ++j) {
+    t = t * Origin(kIiwaJoints[j].xyz, kIiwaJoints[j].rpy);
+    k.origin[j] = t.translation();
+    k.axis[j] = t.linear().col(2);
+    t = t * Eigen::AngleAxisd(q[j], Eigen::Vector3d::UnitZ());
+    k.com[j] = t * kIiwaCom[j];
+  }
+  k.com[7] = t * (Origin({0, 0, 0.045}, {M_PI, M_PI, M_PI}) * Eigen::Vector3d(0, 0, 0.011));
+  return k;
+}
+
 Eigen::VectorXd HandGravityTorque(const Eigen::VectorXd& q, double payload_mass) {
   const Eigen::Vector3d gravity(0, 0, -9.81);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Vector3d> origin(7), axis(7), com(8);
+  const HandKinematics kinematics = HandForwardKinematics(q);
+  const std::vector<Eigen::Vector3d>& origin = kinematics.origin;
+  const std::vector<Eigen::Vector3d>& axis = kinematics.axis;
+  const std::vector<Eigen::Vector3d>& com = kinematics.com;
   std::vector<double> mass(kIiwaMass, kIiwaMass + 7);
-  for (int k = 0; k < 7; ++k) {
-    t = t * Origin(kIiwaJoints[k].xyz, kIiwaJoints[k].rpy);
-    origin[k] = t.translation();
-    axis[k] = t.linear().col(2);
-    t = t * Eigen::AngleAxisd(q[k], Eigen::Vector3d::UnitZ());
-    com[k] = t * kIiwaCom[k];
-  }
-  com[7] = t * (Origin({0, 0, 0.045}, {M_PI, M_PI, M_PI}) * Eigen::Vector3d(0, 0, 0.011));
   mass.push_back(payload_mass);
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
   for (int j = 0; j < 7; ++j) {
@@ -204,6 +217,78 @@ TEST(UrdfRobotTest, IiwaGravityTorqueEqualsASumOverItsLinks) {
   // 1.57079632679, can tilt an axis from the vertical by ~1e-11 rad; times at most 35 kg g at
   // 1.3 m (450 N m) that is < 1e-8 N m.
   for (int j : {0, 2, 4, 6}) EXPECT_NEAR(up[j], 0.0, 1e-8);
+}
+
+// The task-space outputs: the payload frame's position against the hand kinematics of the
+// joint table, and its velocity against central differences of that position along qd.
+TEST(UrdfRobotTest, IiwaPayloadOutputsMatchTheHandKinematics) {
+  auto robot = Load("iiwa14.urdf", "weight_link");
+  const std::vector<OutputInfo> outputs = robot->Outputs();
+  int position = -1;
+  for (size_t k = 0; k < outputs.size(); ++k) {
+    if (outputs[k].name == "weight_link.position") position = static_cast<int>(k);
+  }
+  ASSERT_GE(position, 0);
+  ASSERT_EQ(outputs[position + 1].name, "weight_link.velocity");
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> rate(-1.0, 1.0);
+  for (const Eigen::VectorXd& q :
+       {Eigen::VectorXd(Eigen::VectorXd::Zero(7)), PaperStart(),
+        Eigen::VectorXd((Eigen::VectorXd(7) << 0.3, 0.9, -1.1, -1.4, 2.0, -0.5, 1.0).finished())}) {
+    Eigen::VectorXd x(14), qd(7);
+    for (int j = 0; j < 7; ++j) qd[j] = rate(rng);
+    x << q, qd;
+    double p[3], v[3];
+    ASSERT_TRUE(robot->Output(position, x.data(), p));
+    ASSERT_TRUE(robot->Output(position + 1, x.data(), v));
+    const Eigen::Vector3d hand = HandForwardKinematics(q).com[7];
+    // Products of seven rotations, lengths ~1 m: rounding ~1e-15; the URDF's rounded pi/2 and
+    // pi (5e-12 rad) move a point 1.3 m out by < 1e-11 m; 1e-10 m.
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(p[i], hand[i], 1e-10) << "q = " << q.transpose();
+    // Central differences with t = 1e-6: truncation t^2 |d^3 p / dt^3| ~ 1e-12, rounding
+    // 1e-16 / t ~ 1e-10 m/s; 1e-8 m/s.
+    const double t = 1e-6;
+    const Eigen::Vector3d numeric =
+        (HandForwardKinematics(q + t * qd).com[7] - HandForwardKinematics(q - t * qd).com[7]) /
+        (2 * t);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(v[i], numeric[i], 1e-8) << "q = " << q.transpose();
+  }
+  // At q = 0 the arm points up: the payload 0.011 m beyond the flange at 1.306 m. The URDF's
+  // decimals are exact to 1e-12 m here.
+  double up[3];
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(14);
+  ASSERT_TRUE(robot->Output(position, zero.data(), up));
+  EXPECT_NEAR(up[2], 1.317, 1e-12);
+}
+
+// The two-link arm's tip (joints about +y, q = 0 hanging down): closed form.
+TEST(UrdfRobotTest, TwoLinkTipOutputsAreTheClosedForm) {
+  auto robot = Load("two_link.urdf", "tip");
+  const std::vector<OutputInfo> outputs = robot->Outputs();
+  ASSERT_EQ(outputs.size(), 8u);  // base, upper_arm, forearm, tip
+  ASSERT_EQ(outputs[6].name, "tip.position");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3.0, 3.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double x[4] = {angle(rng), angle(rng), rate(rng), rate(rng)};
+    const double s1 = std::sin(x[0]), c1 = std::cos(x[0]);
+    const double s12 = std::sin(x[0] + x[1]), c12 = std::cos(x[0] + x[1]);
+    const double p[3] = {-(s1 + 2 * s12), 0.0, -(c1 + 2 * c12)};
+    const double v[3] = {-(c1 * x[2] + 2 * c12 * (x[2] + x[3])), 0.0,
+                         s1 * x[2] + 2 * s12 * (x[2] + x[3])};
+    double y[3], yd[3];
+    ASSERT_TRUE(robot->Output(6, x, y));
+    ASSERT_TRUE(robot->Output(7, x, yd));
+    // Lengths 1 and 2 m, rates up to 3 rad/s: a few roundings of O(10) numbers, 1e-13.
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(y[i], p[i], 1e-13) << "trial " << trial;
+      EXPECT_NEAR(yd[i], v[i], 1e-13) << "trial " << trial;
+    }
+  }
+  double y[3];
+  const double x[4] = {0, 0, 0, 0};
+  EXPECT_FALSE(robot->Output(8, x, y));
+  EXPECT_FALSE(robot->Output(-1, x, y));
 }
 
 // The plugin path at rest (qd = 0): u = g(q) from the hand sum holds the arm (qdd = 0); with

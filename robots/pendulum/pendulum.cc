@@ -3,6 +3,10 @@
 //   x = [theta, thetadot], theta = 0 hangs down; u = torque (N m); w = added mass (kg).
 //   m' = m + w,   thetadd = (u - m' g lc sin(theta) - b thetadot) / (m' lc^2)
 //
+// Outputs (task space, in the plane of the swing with the pivot at the origin, z up):
+//   bob.position  = lc (sin theta, -cos theta)                 m
+//   bob.velocity  = lc thetadot (cos theta, sin theta)         m/s
+//
 // The inertia follows the mass (I = m' lc^2), as in the paper's code, which swept m and kept
 // I = m lc^2. The paper's text says "unit length"; its code used lc = 0.5, which is the default.
 #include <string>
@@ -34,6 +38,25 @@ struct Pendulum {
             {"lc", "m", "distance from the pivot to the mass", &Pendulum::lc, kPositive},
             {"b", "N m s", "viscous damping at the pivot", &Pendulum::b, kNonNegative},
             {"g", "m/s^2", "gravitational acceleration", &Pendulum::g, kNonNegative}};
+  }
+
+  static std::vector<dirtrel::OutputInfo> OutputList() {
+    return {{"bob.position", 2, "m", "the mass in the swing plane (horizontal, vertical)"},
+            {"bob.velocity", 2, "m/s", "the mass's velocity (horizontal, vertical)"}};
+  }
+
+  template <typename T>
+  bool Output(int output, const T* x, T* y) const {
+    using dirtrel::sdk::Constant;
+    const T l = Constant<T>(lc);
+    if (output == 0) {
+      y[0] = l * sin(x[0]);
+      y[1] = -l * cos(x[0]);
+    } else {
+      y[0] = l * x[1] * cos(x[0]);
+      y[1] = l * x[1] * sin(x[0]);
+    }
+    return true;
   }
 
   template <typename T>

@@ -29,6 +29,7 @@
 // ForwardDynamics: qdd = M^{-1} (tau - InverseDynamics(q, qd, 0)), by Cholesky.
 // FrameForceTorques: a world-frame force w at the origin p of a frame on body b adds
 // J(q)^T w, (J^T w)_j = (z_j x (p - o_j)) . w (revolute) or z_j . w (prismatic) for j <= b.
+// FrameVelocity: that point's velocity J(q) qd.
 #ifndef DIRTREL_ROBOTS_URDF_RIGID_BODY_DYNAMICS_H_
 #define DIRTREL_ROBOTS_URDF_RIGID_BODY_DYNAMICS_H_
 
@@ -161,6 +162,15 @@ std::vector<T> MassMatrix(const ChainModel& model, const ChainPose<T>& pose) {
   return M;
 }
 
+// Column j of the translational Jacobian of the world point p (fixed to a body that joint j
+// moves): z_j x (p - o_j) for a revolute joint, z_j for a prismatic one.
+template <typename T>
+Vec3<T> PointJacobianColumn(const ChainModel& model, const ChainPose<T>& pose, int j,
+                            const Vec3<T>& p) {
+  const Vec3<T>& z = pose.axis[j];
+  return model.joints[j - 1].type == JointType::kRevolute ? Cross(z, p - pose.origin[j]) : z;
+}
+
 // J(q)^T w for a world-frame force w at the origin of `frame` (top of this file), added to tau.
 template <typename T>
 void AddFrameForceTorques(const ChainModel& model, const ChainPose<T>& pose, const Frame& frame,
@@ -168,11 +178,18 @@ void AddFrameForceTorques(const ChainModel& model, const ChainPose<T>& pose, con
   const Vec3<T> p = pose.Point(frame.body, frame.position);
   const Vec3<T> force = {{w[0], w[1], w[2]}};
   for (int j = 1; j <= frame.body; ++j) {
-    const Vec3<T>& z = pose.axis[j];
-    tau[j - 1] = tau[j - 1] + (model.joints[j - 1].type == JointType::kRevolute
-                                   ? Dot(Cross(z, p - pose.origin[j]), force)
-                                   : Dot(z, force));
+    tau[j - 1] = tau[j - 1] + Dot(PointJacobianColumn(model, pose, j, p), force);
   }
+}
+
+// The world-frame linear velocity of the origin of `frame`, J(q) qd.
+template <typename T>
+Vec3<T> FrameVelocity(const ChainModel& model, const ChainPose<T>& pose, const Frame& frame,
+                      const T* qd) {
+  const Vec3<T> p = pose.Point(frame.body, frame.position);
+  Vec3<T> v = Vec3<T>::Zero();
+  for (int j = 1; j <= frame.body; ++j) v = v + qd[j - 1] * PointJacobianColumn(model, pose, j, p);
+  return v;
 }
 
 // qdd = M(q)^{-1} (tau - C(q, qd) qd - g(q)). Returns false if M is not positive definite.

@@ -1,8 +1,9 @@
 // The urdf robot plugin: exports UrdfRobot (urdf_robot.h) through both factories of the plugin
 // ABI. With a configuration (robot: {plugin: urdf, file: ..., disturbance_frame: ...}) it reads
 // that URDF; without one it builds the two-link arm compiled into it (default_model.h), so that
-// listings and dirtrel_check_plugin work on the bare plugin. Neither factory throws across the
-// plugin boundary: errors come back as nullptr and a message.
+// listings and dirtrel_check_plugin work on the bare plugin. Its robots have task-space outputs
+// (every frame's position and velocity, urdf_robot.h), exported too. Neither factory throws
+// across the plugin boundary: errors come back as nullptr and a message.
 #include <exception>
 #include <map>
 #include <memory>
@@ -41,3 +42,4 @@ std::unique_ptr<dirtrel::RobotModel> CreateConfigured(
 
 DIRTREL_EXPORT_ROBOT(dirtrel_urdf_plugin::CreateDefault)
 DIRTREL_EXPORT_CONFIGURED_ROBOT(dirtrel_urdf_plugin::CreateConfigured)
+DIRTREL_EXPORT_ROBOT_OUTPUTS()

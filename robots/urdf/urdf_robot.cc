@@ -208,5 +208,55 @@ bool UrdfRobot::Hessian(const double* x, const double* u, const double* w, doubl
          AllFinite(xdot, nx) && AllFinite(jacobian, nx * nz) && AllFinite(hessian, nx * nz * nz);
 }
 
+std::vector<OutputInfo> UrdfRobot::Outputs() const {
+  std::vector<OutputInfo> out;
+  for (const Frame& f : chain_.frames) {
+    out.push_back({f.name + ".position", 3, "m", "origin of link " + f.name + ", world frame"});
+    out.push_back({f.name + ".velocity", 3, "m/s",
+                   "linear velocity of the origin of link " + f.name + ", world frame"});
+  }
+  return out;
+}
+
+template <typename T>
+bool UrdfRobot::EvaluateOutput(int output, const T* x, T* y) const {
+  const Frame& frame = chain_.frames[output / 2];
+  const ChainPose<T> pose = ForwardKinematics(chain_, x);
+  const Vec3<T> v = output % 2 == 0 ? pose.Point(frame.body, frame.position)
+                                    : FrameVelocity(chain_, pose, frame, x + chain_.NumJoints());
+  for (int i = 0; i < 3; ++i) y[i] = v[i];
+  return true;
+}
+
+bool UrdfRobot::Output(int output, const double* x, double* y) const {
+  if (!IsOutput(output)) return false;
+  const std::vector<Precise> xp(x, x + NumStates());
+  Precise out[3];
+  if (!EvaluateOutput(output, xp.data(), out)) return false;
+  for (int i = 0; i < 3; ++i) y[i] = static_cast<double>(out[i]);
+  return AllFinite(y, 3);
+}
+
+bool UrdfRobot::OutputJacobian(int output, const double* x, double* y, double* jacobian) const {
+  if (!IsOutput(output)) return false;
+  const int nx = NumStates();
+  const auto h = [this, output](const auto* xx, auto* out) {
+    return EvaluateOutput(output, xx, out);
+  };
+  return ChunkedJacobian<kLanes, Precise>(h, nx, 3, x, y, jacobian) && AllFinite(y, 3) &&
+         AllFinite(jacobian, 3 * nx);
+}
+
+bool UrdfRobot::OutputHessian(int output, const double* x, double* y, double* jacobian,
+                              double* hessian) const {
+  if (!IsOutput(output)) return false;
+  const int nx = NumStates();
+  const auto h = [this, output](const auto* xx, auto* out) {
+    return EvaluateOutput(output, xx, out);
+  };
+  return ChunkedHessian<kLanes>(h, nx, 3, x, y, jacobian, hessian) && AllFinite(y, 3) &&
+         AllFinite(jacobian, 3 * nx) && AllFinite(hessian, 3 * nx * nx);
+}
+
 }  // namespace urdf
 }  // namespace dirtrel

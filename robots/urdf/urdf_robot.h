@@ -17,6 +17,10 @@
 //   disturbance_frame  a link name (fixed links included): where w acts. Required.
 //   payload_link       a link name: whose mass payload_mass is. Default: disturbance_frame.
 //
+// Outputs (RobotOutputs), two per frame f (every link, fixed links included), in frame order:
+//   <f>.position  the origin of f in the world frame (m)
+//   <f>.velocity  its linear velocity J_f(q) qd in the world frame (m/s)
+//
 // The URDF's effort limits are not applied: the robot ABI has no input bounds. EffortLimits()
 // returns them; write them into the problem file's constraints.input_bounds.
 //
@@ -32,13 +36,14 @@
 
 #include "dirtrel/robot_configuration.h"
 #include "dirtrel/robot_model.h"
+#include "dirtrel/robot_outputs.h"
 #include "robots/urdf/chain_model.h"
 #include "robots/urdf/urdf_error.h"
 
 namespace dirtrel {
 namespace urdf {
 
-class UrdfRobot final : public RobotModel {
+class UrdfRobot final : public RobotModel, public RobotOutputs {
  public:
   // Reads configuration.model_file and applies the options above. Throws UrdfError.
   static std::unique_ptr<UrdfRobot> Create(const RobotConfiguration& configuration);
@@ -67,10 +72,22 @@ class UrdfRobot final : public RobotModel {
   bool Hessian(const double* x, const double* u, const double* w, double* xdot, double* jacobian,
                double* hessian) const override;
 
+  std::vector<OutputInfo> Outputs() const override;
+  bool Output(int output, const double* x, double* y) const override;
+  bool OutputJacobian(int output, const double* x, double* y, double* jacobian) const override;
+  bool OutputHessian(int output, const double* x, double* y, double* jacobian,
+                     double* hessian) const override;
+
  private:
   // f on z = [x; u; w] for any scalar (double, Jets).
   template <typename T>
   bool Evaluate(const T* z, T* xdot) const;
+  // Output `output` (0 <= output < 2 * frames) at x, for any scalar.
+  template <typename T>
+  bool EvaluateOutput(int output, const T* x, T* y) const;
+  bool IsOutput(int output) const {
+    return output >= 0 && output < 2 * static_cast<int>(chain_.frames.size());
+  }
 
   UrdfRobot(ChainModel chain, int disturbance_frame, int payload_frame);
   // bodies[b] = sum of the inertias of b's frames, the payload's scaled to payload_mass_.

@@ -101,9 +101,17 @@ int CheckOne(const std::string& path) {
                 p.description.c_str());
   }
 
-  const dirtrel::PluginCheckReport report =
-      dirtrel::CheckPluginDerivatives(r, FLAGS_samples, FLAGS_seed, FLAGS_range,
-                                               FLAGS_disturbance_range);
+  const std::shared_ptr<const dirtrel::RobotOutputs> outputs = dirtrel::RobotOutputsOf(robot);
+  std::vector<std::string> output_names;
+  if (outputs) {
+    for (const auto& o : outputs->Outputs()) {
+      output_names.push_back(o.name + " (" + std::to_string(o.size) + ", " + o.unit + ")");
+    }
+  }
+  std::printf("  outputs        %s\n", dirtrel::Join(output_names, "(none)").c_str());
+
+  const dirtrel::PluginCheckReport report = dirtrel::CheckPluginDerivatives(
+      r, outputs.get(), FLAGS_samples, FLAGS_seed, FLAGS_range, FLAGS_disturbance_range);
   std::printf(
       "  sample points  %d: %d random (x, u, w) with seed %u, each also at w = 0;\n"
       "                 x, u entries in [-%g, %g], w entries in [-%g, %g]\n",
@@ -117,14 +125,21 @@ int CheckOne(const std::string& path) {
   using dirtrel::kPluginConsistencyTolerance;
   using dirtrel::kPluginHessianTolerance;
   using dirtrel::kPluginJacobianTolerance;
-  Row("xdot of Jacobian(), Hessian() = f", report.consistency_ok(), report.max_consistency_error,
-      kPluginConsistencyTolerance);
+  Row(report.outputs > 0 ? "xdot, y of every entry point agree"
+                         : "xdot of Jacobian(), Hessian() = f",
+      report.consistency_ok(), report.max_consistency_error, kPluginConsistencyTolerance);
   Row("Jacobian vs central differences", report.jacobian_ok(), report.max_jacobian_error,
       kPluginJacobianTolerance);
   Row("Hessian vs central differences", report.hessian_ok(), report.max_hessian_error,
       kPluginHessianTolerance);
   Row("Hessian symmetry", report.symmetry_ok(), report.max_symmetry_error,
       kPluginConsistencyTolerance);
+  if (report.outputs > 0) {
+    Row("output Jacobian vs central differences", report.output_jacobian_ok(),
+        report.max_output_jacobian_error, kPluginJacobianTolerance);
+    Row("output Hessian vs central differences", report.output_hessian_ok(),
+        report.max_output_hessian_error, kPluginHessianTolerance);
+  }
   std::printf("  (errors are relative: |analytic - reference| / max(1, |reference|))\n");
 
   if (report.ok()) {
@@ -143,13 +158,16 @@ int CheckOne(const std::string& path) {
       {!report.jacobian_ok(), "Jacobian", report.worst_jacobian},
       {!report.hessian_ok(), "Hessian", report.worst_hessian},
       {!report.symmetry_ok(), "symmetry", report.worst_symmetry},
+      {!report.output_jacobian_ok(), "output Jacobian", report.worst_output_jacobian},
+      {!report.output_hessian_ok(), "output Hessian", report.worst_output_hessian},
   };
   for (const Failed& f : failed) {
     if (f.failed) std::printf("  worst %s error: %s\n", f.check, f.worst.c_str());
   }
   // The advice follows what failed: structure, evaluation (false or NaN/inf), or derivatives.
   const bool derivatives_failed = !report.consistency_ok() || !report.jacobian_ok() ||
-                                  !report.hessian_ok() || !report.symmetry_ok();
+                                  !report.hessian_ok() || !report.symmetry_ok() ||
+                                  !report.output_jacobian_ok() || !report.output_hessian_ok();
   std::string advice;
   if (structure > 0) {
     advice = "Fix the dimensions and names reported above (kNx, kNu, kNw, kNq and the name lists)";

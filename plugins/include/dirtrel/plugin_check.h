@@ -23,6 +23,13 @@
 //   Hessian       d^2 f_i / d z_j d z_k  against central differences of Jacobian() in z_k
 //   symmetry      H[i][j][k] = H[i][j][k] with j and k swapped
 //
+// and, when the robot has task-space outputs (dirtrel/robot_outputs.h), for each output at the
+// same points: names non-empty and unique and sizes > 0 (structure); Output, OutputJacobian and
+// OutputHessian return true and finite numbers; the same y from all three; d h / d x against
+// central differences of Output() (for the Jacobians of both derivative entry points), the
+// Hessian against central differences of OutputJacobian(), and its symmetry, with the same
+// tolerances as the dynamics.
+//
 // Every error is relative, |analytic - reference| / max(1, |reference|), so a check means
 // "absolute near zero, relative for large entries". The worst error over all checks, measured
 // as a multiple of its tolerance, is reported with the output component and the inputs named,
@@ -46,6 +53,7 @@
 #include <vector>
 
 #include "dirtrel/robot_model.h"
+#include "dirtrel/robot_outputs.h"
 
 namespace dirtrel {
 
@@ -78,10 +86,14 @@ struct PluginCheckReport {
   double max_hessian_error = 0.0;
   double max_symmetry_error = 0.0;
   double max_consistency_error = 0.0;
+  int outputs = 0;  // task-space outputs checked
+  double max_output_jacobian_error = 0.0;
+  double max_output_hessian_error = 0.0;
   double worst_ratio = 0.0;  // the worst error over all checks / its tolerance
   std::string worst;         // message of that error, naming the output and the input(s)
   // The message of the worst error of each numeric check (empty while that error is 0).
   std::string worst_jacobian, worst_hessian, worst_symmetry, worst_consistency;
+  std::string worst_output_jacobian, worst_output_hessian;
   // The first structure_problems entries of `problems` are structural (dimensions, names,
   // parameters); the rest are evaluation failures at sample points.
   int structure_problems = 0;
@@ -90,8 +102,11 @@ struct PluginCheckReport {
   bool hessian_ok() const { return max_hessian_error <= kPluginHessianTolerance; }
   bool symmetry_ok() const { return max_symmetry_error <= kPluginConsistencyTolerance; }
   bool consistency_ok() const { return max_consistency_error <= kPluginConsistencyTolerance; }
+  bool output_jacobian_ok() const { return max_output_jacobian_error <= kPluginJacobianTolerance; }
+  bool output_hessian_ok() const { return max_output_hessian_error <= kPluginHessianTolerance; }
   bool ok() const {
-    return problems.empty() && jacobian_ok() && hessian_ok() && symmetry_ok() && consistency_ok();
+    return problems.empty() && jacobian_ok() && hessian_ok() && symmetry_ok() && consistency_ok() &&
+           output_jacobian_ok() && output_hessian_ok();
   }
 
   // One human-readable paragraph: verdict, worst errors, problems.
@@ -103,6 +118,12 @@ struct PluginCheckReport {
 // `range` and `disturbance_range` set the sample box: x, u entries uniform in [-range, range],
 // w entries in [-disturbance_range, disturbance_range] (defaults: the test suite's box).
 PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, int samples, unsigned seed,
+                                         double range = kPluginSampleRange,
+                                         double disturbance_range = kPluginDisturbanceRange);
+// The same, also checking `outputs` (the robot's task-space outputs; nullptr: none) at the
+// same points.
+PluginCheckReport CheckPluginDerivatives(const RobotModel& robot, const RobotOutputs* outputs,
+                                         int samples, unsigned seed,
                                          double range = kPluginSampleRange,
                                          double disturbance_range = kPluginDisturbanceRange);
 

@@ -48,6 +48,13 @@
 // (e.g. rigid-body algorithms) that forward mode cannot exploit. Check them with
 // dirtrel_check_plugin before solving.
 //
+// Task-space outputs (dirtrel/robot_outputs.h), optional: give the model
+//   static std::vector<dirtrel::OutputInfo> OutputList();   // {name, size, unit, description}
+//   template <typename T> bool Output(int output, const T* x, T* y) const;   // y = h(x)
+// and the SDK derives their Jacobians with ceres::Jet<double, nx> and their Hessians with
+// nested Jets, as for the dynamics; DIRTREL_REGISTER_ROBOT exports them. Without OutputList
+// the robot has no outputs.
+//
 // Thread safety: Dynamics must be const and free of side effects (the solver calls it from
 // several threads). Parameters change only through SetParameter, never during a solve.
 //
@@ -55,6 +62,8 @@
 // needs only the headers of Ceres (jet.h), Eigen and Boost, not the Ceres library.
 #ifndef DIRTREL_SDK_H_
 #define DIRTREL_SDK_H_
+
+#include <ceres/jet.h>
 
 #include <cmath>
 #include <limits>
@@ -64,11 +73,10 @@
 #include <utility>
 #include <vector>
 
-#include <ceres/jet.h>
-
 #include "dirtrel/constant.h"
 #include "dirtrel/plugin_exports.h"
 #include "dirtrel/robot_model.h"
+#include "dirtrel/robot_outputs.h"
 
 namespace dirtrel {
 namespace sdk {
@@ -105,6 +113,11 @@ struct HasAnalyticHessian<
            std::declval<const double*>(), std::declval<double*>(), std::declval<double*>(),
            std::declval<double*>()))>> : std::true_type {};
 
+template <class M, class = void>
+struct HasOutputs : std::false_type {};
+template <class M>
+struct HasOutputs<M, std::void_t<decltype(M::OutputList())>> : std::true_type {};
+
 inline bool AllFinite(const double* v, int n) {
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(v[i])) return false;
@@ -116,7 +129,7 @@ inline bool AllFinite(const double* v, int n) {
 
 // RobotModel implemented from a model struct (see the top of this file).
 template <class Model>
-class JetRobot final : public RobotModel {
+class JetRobot final : public RobotModel, public RobotOutputs {
  public:
   static constexpr int kNx = Model::kNx;
   static constexpr int kNu = Model::kNu;
@@ -126,6 +139,8 @@ class JetRobot final : public RobotModel {
   static_assert(Model::kNq == 0 || 2 * Model::kNq == kNx, "kNq must be 0 or kNx / 2");
   using Jet1 = ceres::Jet<double, kNz>;
   using Jet2 = ceres::Jet<Jet1, kNz>;
+  using StateJet1 = ceres::Jet<double, kNx>;  // outputs depend on x only
+  using StateJet2 = ceres::Jet<StateJet1, kNx>;
 
   JetRobot() = default;
   explicit JetRobot(Model model) : model_(std::move(model)) {}
@@ -234,7 +249,77 @@ class JetRobot final : public RobotModel {
     }
   }
 
+  std::vector<OutputInfo> Outputs() const override {
+    if constexpr (detail::HasOutputs<Model>::value) {
+      return Model::OutputList();
+    } else {
+      return {};
+    }
+  }
+
+  bool Output(int output, const double* x, double* y) const override {
+    if constexpr (detail::HasOutputs<Model>::value) {
+      const int m = OutputSize(output);
+      return m > 0 && model_.template Output<double>(output, x, y) && detail::AllFinite(y, m);
+    } else {
+      return false;
+    }
+  }
+
+  // d h / d x by Jet<double, nx>: lane j is x_j.
+  bool OutputJacobian(int output, const double* x, double* y, double* jacobian) const override {
+    if constexpr (detail::HasOutputs<Model>::value) {
+      const int m = OutputSize(output);
+      if (m <= 0) return false;
+      StateJet1 z[kNx];
+      for (int j = 0; j < kNx; ++j) z[j] = StateJet1(x[j], j);
+      std::vector<StateJet1> h(m);
+      if (!model_.template Output<StateJet1>(output, z, h.data())) return false;
+      for (int i = 0; i < m; ++i) {
+        y[i] = h[i].a;
+        for (int j = 0; j < kNx; ++j) jacobian[i * kNx + j] = h[i].v[j];
+      }
+      return detail::AllFinite(y, m) && detail::AllFinite(jacobian, m * kNx);
+    } else {
+      return false;
+    }
+  }
+
+  // d^2 h / d x_j d x_l by nested Jets, seeded as in Hessian() above.
+  bool OutputHessian(int output, const double* x, double* y, double* jacobian,
+                     double* hessian) const override {
+    if constexpr (detail::HasOutputs<Model>::value) {
+      const int m = OutputSize(output);
+      if (m <= 0) return false;
+      std::vector<StateJet2> z(kNx);
+      for (int j = 0; j < kNx; ++j) z[j] = StateJet2(StateJet1(x[j], j), j);
+      std::vector<StateJet2> h(m);
+      if (!model_.template Output<StateJet2>(output, z.data(), h.data())) return false;
+      for (int i = 0; i < m; ++i) {
+        y[i] = h[i].a.a;
+        for (int a = 0; a < kNx; ++a) {
+          jacobian[i * kNx + a] = h[i].v[a].a;
+          for (int c = 0; c < kNx; ++c) hessian[(i * kNx + a) * kNx + c] = h[i].v[a].v[c];
+        }
+      }
+      return detail::AllFinite(y, m) && detail::AllFinite(jacobian, m * kNx) &&
+             detail::AllFinite(hessian, m * kNx * kNx);
+    } else {
+      return false;
+    }
+  }
+
  private:
+  // Components of output `output`, or 0 when there is no such output.
+  static int OutputSize(int output) {
+    if constexpr (detail::HasOutputs<Model>::value) {
+      const std::vector<OutputInfo> list = Model::OutputList();
+      return output >= 0 && output < static_cast<int>(list.size()) ? list[output].size : 0;
+    } else {
+      return 0;
+    }
+  }
+
   static void Seed(const double* x, const double* u, const double* w, Jet1* z) {
     for (int i = 0; i < kNx; ++i) z[i] = Jet1(x[i], i);
     for (int i = 0; i < kNu; ++i) z[kNx + i] = Jet1(u[i], kNx + i);
@@ -247,14 +332,15 @@ class JetRobot final : public RobotModel {
 }  // namespace sdk
 }  // namespace dirtrel
 
-// Registers `Model` (see the top of this file) as this plugin's robot. Once per plugin, at
-// namespace scope (outside any namespace).
-#define DIRTREL_REGISTER_ROBOT(Model)                                            \
-  namespace dirtrel_registered_robot {                                           \
-  std::unique_ptr<::dirtrel::RobotModel> Create() {                              \
-    return std::make_unique<::dirtrel::sdk::JetRobot<Model>>();                  \
-  }                                                                              \
-  }                                                                              \
-  DIRTREL_EXPORT_ROBOT(dirtrel_registered_robot::Create)
+// Registers `Model` (see the top of this file) as this plugin's robot, with its outputs (none
+// without OutputList). Once per plugin, at namespace scope (outside any namespace).
+#define DIRTREL_REGISTER_ROBOT(Model)                           \
+  namespace dirtrel_registered_robot {                          \
+  std::unique_ptr<::dirtrel::RobotModel> Create() {             \
+    return std::make_unique<::dirtrel::sdk::JetRobot<Model>>(); \
+  }                                                             \
+  }                                                             \
+  DIRTREL_EXPORT_ROBOT(dirtrel_registered_robot::Create)        \
+  DIRTREL_EXPORT_ROBOT_OUTPUTS()
 
 #endif  // DIRTREL_SDK_H_

@@ -18,7 +18,7 @@ PreparedProblem PrepareProblem(ProblemFile file, const std::vector<std::string>&
                                  : LoadRobotFromFile(robot_path, configuration);
   ApplyRobotParameters(out.problem, out.robot.get(), &out.lines);
   FillDefaults(*out.robot, &out.problem);
-  ValidateProblem(out.problem, *out.robot, &out.lines);
+  ValidateProblem(out.problem, *out.robot, RobotOutputsOf(out.robot).get(), &out.lines);
   return out;
 }
 

@@ -8,14 +8,14 @@
 #ifndef DIRTREL_SOLVER_PROBLEM_H_
 #define DIRTREL_SOLVER_PROBLEM_H_
 
+#include <Eigen/Core>
 #include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "dirtrel/robot_configuration.h"
+#include "solver/output_terms.h"
 
 namespace dirtrel {
 
@@ -189,6 +189,7 @@ struct Problem {
 
   Bounds input_bounds, state_bounds;
   std::vector<CircleObstacle> obstacles;
+  OutputTerms outputs;  // costs and constraints on task-space outputs (output_terms.h)
 
   LqrWeights lqr;
   RobustSpec robust;

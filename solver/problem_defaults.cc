@@ -16,12 +16,14 @@ void FillIfEmpty(const Value& value, Value* target) {
 }  // namespace
 
 void ResolveKnotRanges(Problem* p) {
-  for (CircleObstacle& o : p->obstacles) {
-    for (int* knot : {&o.first_knot, &o.last_knot}) {
+  const auto resolve = [p](int* first, int* last) {
+    for (int* knot : {first, last}) {
       const int resolved = ResolveKnotIndex(*knot, p->knots);
       if (resolved >= 0) *knot = resolved;
     }
-  }
+  };
+  for (CircleObstacle& o : p->obstacles) resolve(&o.first_knot, &o.last_knot);
+  for (OutputObstacle& o : p->outputs.obstacles) resolve(&o.first_knot, &o.last_knot);
 }
 
 void FillDefaults(const RobotModel& robot, Problem* p) {

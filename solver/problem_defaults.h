@@ -8,7 +8,10 @@
 //   robust.E1                       empty -> zeros(nx, nx)   (robust.defined only)
 //   robust.Ql, Rl, QNl              empty -> lqr.Q, lqr.R, lqr.QN
 //   input_bounds, state_bounds      empty lower / upper -> -inf / +inf vectors
-//   obstacles[k] knot ranges        as written (-1 = N - 1) -> 0-based (ResolveKnotRanges)
+//   obstacles[k] knot ranges        as written (-1 = N - 1) -> 0-based (ResolveKnotRanges),
+//   outputs.obstacles[k] ranges     likewise
+// (an output cost's empty ref means zeros; the transcription fills it, knowing the output's
+// size)
 //
 // A value that is already there is kept. Member defaults that depend on nothing (knots 51,
 // solver.tolerance 1e-6, ...) are in problem.h.

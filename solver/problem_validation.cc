@@ -53,9 +53,11 @@ double MaxAbs(const Eigen::MatrixXd& m) { return m.size() == 0 ? 0.0 : m.cwiseAb
 // Checks one Problem against one robot; every method throws InputError on the first failure.
 class ProblemChecker {
  public:
-  ProblemChecker(const Problem& problem, const RobotModel& robot, const FieldLines* lines)
+  ProblemChecker(const Problem& problem, const RobotModel& robot, const RobotOutputs* outputs,
+                 const FieldLines* lines)
       : problem_(problem),
         robot_(robot),
+        outputs_(outputs),
         lines_(lines),
         nx_(robot.NumStates()),
         nu_(robot.NumInputs()),
@@ -74,6 +76,7 @@ class ProblemChecker {
     CheckBounds(problem_.input_bounds, "constraints.input_bounds", 'u');
     CheckBounds(problem_.state_bounds, "constraints.state_bounds", 'x');
     CheckObstacles();
+    CheckOutputTerms();
     CheckCosts();
     CheckLqr();
     CheckRobust();
@@ -85,16 +88,21 @@ class ProblemChecker {
  private:
   // Which of the robot's spaces a vector or matrix dimension refers to.
   struct Space {
-    char symbol;  // 'x', 'u', 'w'
+    char symbol;  // 'x', 'u', 'w', or 'y' for a task-space output
     int size;
     const std::vector<std::string>* names;
+    std::string output;  // 'y': the output's name
   };
-  Space StateSpace() const { return {'x', nx_, &state_names_}; }
-  Space InputSpace() const { return {'u', nu_, &input_names_}; }
-  Space DisturbanceSpace() const { return {'w', nw_, &disturbance_names_}; }
+  Space StateSpace() const { return {'x', nx_, &state_names_, ""}; }
+  Space InputSpace() const { return {'u', nu_, &input_names_, ""}; }
+  Space DisturbanceSpace() const { return {'w', nw_, &disturbance_names_, ""}; }
 
   // "nx = 2 for robot 'pendulum' (theta, thetadot)".
   std::string Describe(const Space& space) const {
+    if (space.symbol == 'y') {
+      return "output '" + space.output + "' of robot '" + robot_.Name() + "' has " +
+             std::to_string(space.size) + (space.size == 1 ? " component" : " components");
+    }
     std::string out = std::string("n") + space.symbol + " = " + std::to_string(space.size) +
                       " for robot '" + robot_.Name() + "'";
     if (!space.names->empty()) out += " (" + Join(*space.names) + ")";
@@ -260,7 +268,6 @@ class ProblemChecker {
   }
 
   void CheckObstacles() const {
-    const int n = problem_.knots;
     for (size_t k = 0; k < problem_.obstacles.size(); ++k) {
       const CircleObstacle& o = problem_.obstacles[k];
       const std::string field = "constraints.obstacles[" + std::to_string(k) + "]";
@@ -285,24 +292,112 @@ class ProblemChecker {
       if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
         Fail(field + ".radius", "is " + Num(o.radius) + "; give a positive radius");
       }
-      // As written (before FillDefaults) or resolved: the same check.
-      const int first = ResolveKnotIndex(o.first_knot, n), last = ResolveKnotIndex(o.last_knot, n);
-      for (const auto& [written, resolved] : {std::make_pair(o.first_knot, first),
-                                              std::make_pair(o.last_knot, last)}) {
-        if (resolved < 0) {
-          Fail(field + ".knots", "knot " + std::to_string(written) +
-                                     " is out of range for knots: " + std::to_string(n) +
-                                     "; use 0.." + std::to_string(n - 1) + ", or -" +
-                                     std::to_string(n) +
-                                     "..-1 counting from the end (-1 is the last knot)");
-        }
-      }
-      if (first > last) {
-        Fail(field + ".knots", "first knot " + std::to_string(first) + " comes after last knot " +
-                                   std::to_string(last) +
-                                   "; give [first, last] with first <= last");
+      CheckKnotRange(field + ".knots", o.first_knot, o.last_knot);
+    }
+  }
+
+  // A knot range [first, last] as written (before FillDefaults) or resolved: the same check.
+  void CheckKnotRange(const std::string& field, int first_written, int last_written) const {
+    const int n = problem_.knots;
+    const int first = ResolveKnotIndex(first_written, n), last = ResolveKnotIndex(last_written, n);
+    for (const auto& [written, resolved] :
+         {std::make_pair(first_written, first), std::make_pair(last_written, last)}) {
+      if (resolved < 0) {
+        Fail(field, "knot " + std::to_string(written) + " is out of range for knots: " +
+                        std::to_string(n) + "; use 0.." + std::to_string(n - 1) + ", or -" +
+                        std::to_string(n) + "..-1 counting from the end (-1 is the last knot)");
       }
     }
+    if (first > last) {
+      Fail(field, "first knot " + std::to_string(first) + " comes after last knot " +
+                      std::to_string(last) + "; give [first, last] with first <= last");
+    }
+  }
+
+  // The task-space output terms (output_terms.h): each names an output of the robot, and its
+  // vectors and matrices have the output's size.
+  void CheckOutputTerms() const {
+    const OutputTerms& t = problem_.outputs;
+    for (size_t k = 0; k < t.terminal_costs.size(); ++k) {
+      CheckOutputCost(t.terminal_costs[k], "costs.terminal_outputs[" + std::to_string(k) + "]");
+    }
+    for (size_t k = 0; k < t.running_costs.size(); ++k) {
+      CheckOutputCost(t.running_costs[k], "costs.running_outputs[" + std::to_string(k) + "]");
+    }
+    for (size_t k = 0; k < t.terminal_equalities.size(); ++k) {
+      const std::string field = "constraints.terminal_outputs[" + std::to_string(k) + "]";
+      const OutputEquality& e = t.terminal_equalities[k];
+      std::vector<std::string> names;
+      CheckVector(e.value, OutputSpace(e.output, field, &names), field + ".value");
+    }
+    for (size_t k = 0; k < t.obstacles.size(); ++k) {
+      const std::string field = "constraints.output_obstacles[" + std::to_string(k) + "]";
+      const OutputObstacle& o = t.obstacles[k];
+      std::vector<std::string> names;
+      const Space space = OutputSpace(o.output, field, &names);
+      switch (o.shape) {
+        case ObstacleShape::kSphere:
+          CheckVector(o.center, space, field + ".sphere.center");
+          if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
+            Fail(field + ".sphere.radius", "is " + Num(o.radius) + "; give a positive radius");
+          }
+          break;
+        case ObstacleShape::kBox:
+          CheckVector(o.lower, space, field + ".box.lower");
+          CheckVector(o.upper, space, field + ".box.upper");
+          for (int i = 0; i < space.size; ++i) {
+            if (!(o.lower[i] < o.upper[i])) {
+              Fail(field + ".box", EntryName(space, i) + ": lower " + Num(o.lower[i]) +
+                                       " is not below upper " + Num(o.upper[i]) +
+                                       "; give lower < upper for every component");
+            }
+          }
+          break;
+        case ObstacleShape::kHalfSpace:
+          CheckVector(o.normal, space, field + ".half_space.normal");
+          if (!(o.normal.norm() > 0.0)) {
+            Fail(field + ".half_space.normal",
+                 "is zero; give a normal that points out of the obstacle, like [0, 0, 1]");
+          }
+          if (!std::isfinite(o.offset) || std::abs(o.offset) > kMaxMagnitude) {
+            Fail(field + ".half_space.offset", "is " + Num(o.offset) + "; give a finite number");
+          }
+          break;
+      }
+      CheckKnotRange(field + ".knots", o.first_knot, o.last_knot);
+    }
+  }
+
+  void CheckOutputCost(const OutputCost& c, const std::string& field) const {
+    std::vector<std::string> names;
+    const Space space = OutputSpace(c.output, field, &names);
+    CheckPsd(c.W, space, field + ".W", "it weighs the output's error");
+    if (c.ref.size() != 0) CheckVector(c.ref, space, field + ".ref");
+  }
+
+  // The space of the output called `name` (its components named "<name>[i]" in *names), or a
+  // failure at `field`.output naming the outputs there are.
+  Space OutputSpace(const std::string& name, const std::string& field,
+                    std::vector<std::string>* names) const {
+    if (outputs_ == nullptr) {
+      Fail(field + ".output", "robot '" + robot_.Name() +
+                                  "' has no task-space outputs (its plugin exports none), "
+                                  "so output '" +
+                                  name +
+                                  "' cannot be used; remove this entry or use a robot plugin "
+                                  "with outputs (dirtrel_check_plugin lists a plugin's outputs)");
+    }
+    std::vector<std::string> known;
+    for (const OutputInfo& info : outputs_->Outputs()) {
+      if (info.name == name) {
+        for (int i = 0; i < info.size; ++i) names->push_back(name + "[" + std::to_string(i) + "]");
+        return {'y', info.size, names, name};
+      }
+      known.push_back(info.name);
+    }
+    Fail(field + ".output", "robot '" + robot_.Name() + "' has no output '" + name +
+                                "'; its outputs are: " + Join(known) +
+                                ". Write one of these names");
   }
 
   void CheckCosts() const {
@@ -474,6 +569,7 @@ class ProblemChecker {
 
   const Problem& problem_;
   const RobotModel& robot_;
+  const RobotOutputs* outputs_;  // nullptr: the robot has none
   const FieldLines* lines_;
   const int nx_, nu_, nw_;
   const std::vector<std::string> state_names_, input_names_, disturbance_names_;
@@ -494,7 +590,12 @@ void ApplyRobotParameters(const Problem& problem, RobotModel* robot, const Field
 }
 
 void ValidateProblem(const Problem& problem, const RobotModel& robot, const FieldLines* lines) {
-  ProblemChecker(problem, robot, lines).Run();
+  ProblemChecker(problem, robot, nullptr, lines).Run();
+}
+
+void ValidateProblem(const Problem& problem, const RobotModel& robot, const RobotOutputs* outputs,
+                     const FieldLines* lines) {
+  ProblemChecker(problem, robot, outputs, lines).Run();
 }
 
 }  // namespace dirtrel

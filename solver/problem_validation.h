@@ -37,6 +37,7 @@
 #include <string>
 
 #include "dirtrel/robot_model.h"
+#include "dirtrel/robot_outputs.h"
 #include "solver/problem.h"
 
 namespace dirtrel {
@@ -56,6 +57,12 @@ void ApplyRobotParameters(const Problem& problem, RobotModel* robot,
 // definiteness, the time bounds, the bounds, the obstacles and the solver settings. Throws
 // InputError on the first problem found (see above for the form).
 void ValidateProblem(const Problem& problem, const RobotModel& robot,
+                     const FieldLines* lines = nullptr);
+// The same, with the robot's task-space outputs (plugins/loader.h: RobotOutputsOf; nullptr:
+// none), against which the output terms (output_terms.h) are checked: every name must be one
+// of them (the message lists them), and every vector and weight the output's size. Without
+// outputs, a problem with output terms fails.
+void ValidateProblem(const Problem& problem, const RobotModel& robot, const RobotOutputs* outputs,
                      const FieldLines* lines = nullptr);
 
 }  // namespace dirtrel

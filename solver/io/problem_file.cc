@@ -5,6 +5,8 @@
 // the keys it may have. ParseProblem walks the schema top-down with them.
 #include "solver/io/problem_file.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -17,12 +19,11 @@
 #include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "common/join.h"
 #include "solver/error.h"
 #include "solver/input_limits.h"
 #include "solver/io/bounded_file.h"
+#include "solver/io/output_terms_schema.h"
 #include "solver/io/parse_number.h"
 #include "solver/problem_names.h"
 
@@ -420,7 +421,8 @@ void ParseObstacles(Reader* reader, const YAML::Node& node, Problem* problem) {
 
 void ParseConstraints(Reader* reader, const YAML::Node& node, Problem* problem) {
   Section section(reader, node, "constraints",
-                  {"initial_state", "terminal_state", "input_bounds", "state_bounds", "obstacles"},
+                  {"initial_state", "terminal_state", "input_bounds", "state_bounds", "obstacles",
+                   "terminal_outputs", "output_obstacles"},
                   "{input_bounds: {lower: [-3], upper: [3]}}");
   if (section.Has("initial_state")) {
     problem->initial_state_constraint =
@@ -441,11 +443,28 @@ void ParseConstraints(Reader* reader, const YAML::Node& node, Problem* problem) 
   if (section.Has("obstacles")) {
     ParseObstacles(reader, section.Get("obstacles"), problem);
   }
+  if (section.Has("terminal_outputs")) {
+    problem->outputs.terminal_equalities = output_schema::ParseOutputEqualities<Reader, Section>(
+        reader, section.Get("terminal_outputs"), section.Field("terminal_outputs"));
+  }
+  if (section.Has("output_obstacles")) {
+    problem->outputs.obstacles = output_schema::ParseOutputObstacles<Reader, Section>(
+        reader, section.Get("output_obstacles"), section.Field("output_obstacles"));
+  }
 }
 
 void ParseCosts(Reader* reader, const YAML::Node& node, Problem* problem) {
-  Section section(reader, node, "costs", {"minimum_time", "running", "terminal"},
+  Section section(reader, node, "costs",
+                  {"minimum_time", "running", "terminal", "terminal_outputs", "running_outputs"},
                   "{minimum_time: 1.0}");
+  if (section.Has("terminal_outputs")) {
+    problem->outputs.terminal_costs = output_schema::ParseOutputCosts<Reader, Section>(
+        reader, section.Get("terminal_outputs"), section.Field("terminal_outputs"), false);
+  }
+  if (section.Has("running_outputs")) {
+    problem->outputs.running_costs = output_schema::ParseOutputCosts<Reader, Section>(
+        reader, section.Get("running_outputs"), section.Field("running_outputs"), true);
+  }
   if (section.Has("minimum_time")) {
     problem->minimum_time_weight =
         reader->Number(section.Get("minimum_time"), section.Field("minimum_time"));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "plugins/loader.h"
 #include "solver/transcription/dirtrel_transcription.h"
 
 namespace dirtrel {
@@ -46,7 +47,7 @@ ReducedFunnel::ReducedFunnel(const Problem& problem, std::shared_ptr<const Robot
   cache_ = std::make_shared<LinearizationCache>(robot_, problem.integrator,
                                                 CacheKnots(&vars_, &funnel_), 1);
   cache_->EnableClosedLoop(problem.lqr.R);
-  terms_ = MakeLiftedTerms(problem, cache_, N, columns);
+  terms_ = MakeLiftedTerms(problem, cache_, N, columns, RobotOutputsOf(robot_));
   if (edit) edit(&terms_);
   riccati_.assign(size_t(N - 1), -1);
   funnel_defect_.assign(size_t(N - 1), -1);

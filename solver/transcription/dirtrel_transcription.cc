@@ -1,11 +1,11 @@
 #include "solver/transcription/dirtrel_transcription.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
+#include "plugins/loader.h"
 #include "solver/dynamics/linearization.h"
 #include "solver/error.h"
 #include "solver/linalg/symmetric_sqrt.h"
@@ -93,7 +93,7 @@ std::vector<int> AddDirtrelTerms(const Problem& problem, std::shared_ptr<const R
   }
   cp.SetParameterBlockConstant(funnel->P(N - 1));  // P_N = Q_N
   cp.SetParameterBlockConstant(funnel->S(0));      // S_1 = [E_1^1/2, 0]
-  for (LiftedTerm& term : MakeLiftedTerms(problem, cache, N, c)) {
+  for (LiftedTerm& term : MakeLiftedTerms(problem, cache, N, c, RobotOutputsOf(robot))) {
     std::vector<double*> blocks;
     for (const LiftedArgument& a : term.arguments) {
       blocks.push_back(ArgumentPointer(a, vars, funnel));

@@ -12,12 +12,13 @@
 #include "solver/residuals/robust_obstacle_residual.h"
 #include "solver/residuals/robust_state_bound_residual.h"
 #include "solver/residuals/terminal_funnel_cost_residual.h"
+#include "solver/transcription/output_transcription.h"
 
 namespace dirtrel {
 
 std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
                                         std::shared_ptr<const LinearizationCache> cache, int N,
-                                        int c) {
+                                        int c, const std::shared_ptr<const RobotOutputs>& outputs) {
   using V = LiftedVariable;
   const int nx = cache->nx();
   const RobustSpec& rs = problem.robust;
@@ -91,6 +92,9 @@ std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
           std::vector<double>(rs.rule == RobustRule::kPaper ? 2 * nx : 1,
                               std::max(1e-3, problem.solver.barrier_delta * o.radius * o.radius)));
     }
+  }
+  for (LiftedTerm& term : MakeRobustOutputTerms(problem, outputs, N, nx, c)) {
+    terms.push_back(std::move(term));
   }
   return terms;
 }

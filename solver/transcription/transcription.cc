@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "plugins/loader.h"
 #include "solver/dynamics/integrator.h"
 #include "solver/error.h"
 #include "solver/linalg/symmetric_sqrt.h"
@@ -17,6 +18,7 @@
 #include "solver/residuals/minimum_time_residual.h"
 #include "solver/residuals/running_cost_residual.h"
 #include "solver/residuals/terminal_cost_residual.h"
+#include "solver/transcription/output_transcription.h"
 
 namespace dirtrel {
 namespace {
@@ -109,6 +111,7 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
     out->AddCost(TerminalCostResidual(SymmetricSqrt(problem.terminal.Q), problem.terminal.x_ref),
                  {vars->state(N - 1)}, "terminal cost");
   }
+  AddOutputTerms(problem, RobotOutputsOf(robot), vars, out);
   if (problem.minimum_time_weight > 0.0) {
     out->AddCost(MinimumTimeResidual(problem.minimum_time_weight, N - 1), {h},
                  "minimum-time cost");

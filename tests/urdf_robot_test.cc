@@ -291,6 +291,31 @@ TEST(UrdfRobotTest, TwoLinkTipOutputsAreTheClosedForm) {
   EXPECT_FALSE(robot->Output(-1, x, y));
 }
 
+// Jacobian() answers a repeated point from its per-thread memo (jacobian_memo.h): the repeat
+// is the same to the bit, and a parameter change (a new version) is never answered from the
+// memo: after payload_mass = 6 kg the Jacobian is a fresh robot's with 6 kg, not the old one.
+TEST(UrdfRobotTest, JacobianMemoNeverOutlivesAParameterChange) {
+  auto robot = Load("iiwa14.urdf", "weight_link");
+  auto heavy = Load("iiwa14.urdf", "weight_link");
+  std::string error;
+  ASSERT_TRUE(heavy->SetParameter("payload_mass", 6.0, &error)) << error;
+  const Eigen::VectorXd x =
+      (Eigen::VectorXd(14) << PaperStart(), Eigen::VectorXd::Constant(7, 0.3)).finished();
+  const double u[7] = {1, -2, 3, -4, 5, -6, 7}, w[3] = {0.5, -0.2, 1.0};
+  const int n = 14 * 24;
+  std::vector<double> f1(14), f2(14), f3(14), j1(n), j2(n), j3(n);
+  ASSERT_TRUE(robot->Jacobian(x.data(), u, w, f1.data(), j1.data()));
+  ASSERT_TRUE(robot->Jacobian(x.data(), u, w, f2.data(), j2.data()));
+  EXPECT_EQ(f1, f2);
+  EXPECT_EQ(j1, j2);
+  ASSERT_TRUE(robot->SetParameter("payload_mass", 6.0, &error)) << error;
+  ASSERT_TRUE(robot->Jacobian(x.data(), u, w, f2.data(), j2.data()));
+  ASSERT_TRUE(heavy->Jacobian(x.data(), u, w, f3.data(), j3.data()));
+  EXPECT_NE(f1, f2);  // 2 kg more at the wrist changes every acceleration
+  EXPECT_EQ(f2, f3);  // the same computation on equal robots
+  EXPECT_EQ(j2, j3);
+}
+
 // The plugin path at rest (qd = 0): u = g(q) from the hand sum holds the arm (qdd = 0); with
 // payload_mass = 6 kg, u = g(q; 6 kg) holds it; with 4 kg and the weight of 2 kg more as the
 // disturbance force at the payload, the same u holds it (J^T w at the right frame).

@@ -1,9 +1,11 @@
 #include "robots/urdf/urdf_robot.h"
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "robots/urdf/chunked_derivatives.h"
+#include "robots/urdf/jacobian_memo.h"
 #include "robots/urdf/rigid_body_dynamics.h"
 #include "robots/urdf/urdf_chain_parser.h"
 
@@ -83,7 +85,8 @@ UrdfRobot::UrdfRobot(ChainModel chain, int disturbance_frame, int payload_frame)
     : chain_(std::move(chain)),
       disturbance_frame_(disturbance_frame),
       payload_frame_(payload_frame),
-      payload_mass_(chain_.frames[payload_frame].inertia.mass) {}
+      payload_mass_(chain_.frames[payload_frame].inertia.mass),
+      version_(NewModelVersion()) {}
 
 void UrdfRobot::UpdateBodies() {
   for (BodyInertia& b : chain_.bodies) b = BodyInertia();
@@ -150,8 +153,10 @@ bool UrdfRobot::SetParameter(const std::string& name, double value, std::string*
   }
   if (name == "g") {
     chain_.gravity = Eigen::Vector3d(0.0, 0.0, -value);
+    version_ = NewModelVersion();
   } else {
     payload_mass_ = value;
+    version_ = NewModelVersion();
     UpdateBodies();
   }
   return true;
@@ -190,13 +195,88 @@ bool UrdfRobot::Dynamics(const double* x, const double* u, const double* w, doub
   return AllFinite(xdot, NumStates());
 }
 
+// The Jacobian by differentiating inverse dynamics instead of forward dynamics. With
+// a = qdd(z) the forward dynamics' result, the residual
+//
+//   r(q, qd, u, w; a) = ID(q, qd, a) + b qd - J(q)^T w - u        (ID = M a + C qd + g)
+//
+// vanishes at a = a(z) for every z, and dr/da = M(q), so
+//
+//   da/dz = -M^{-1} dr/dz |_{a fixed}:   da/du = M^{-1},   da/dw = M^{-1} J^T,
+//   da/d(q, qd) = -M^{-1} dr/d(q, qd),
+//
+// the last by Jets over the 2n entries of (q, qd) through recursive Newton-Euler only (no mass
+// matrix or Cholesky factorisation in Jets). Everything in long double (see Precise).
+bool UrdfRobot::ImplicitJacobian(const std::vector<double>& z, double* xdot,
+                                 double* jacobian) const {
+  const int n = chain_.NumJoints(), nx = 2 * n, nz = static_cast<int>(z.size());
+  const std::vector<Precise> zp(z.begin(), z.end());
+  std::vector<Precise> f(nx);
+  if (!Evaluate(zp.data(), f.data())) return false;
+  const std::vector<Precise> a(f.begin() + n, f.end());
+  const Precise* w = zp.data() + 3 * n;
+  // dr/d(q, qd) at fixed a: n x 2n.
+  const auto residual = [this, n, &a, w](const auto* y, auto* r) {
+    using T = std::remove_const_t<std::remove_pointer_t<decltype(y)>>;
+    const ChainPose<T> pose = ForwardKinematics(chain_, y);
+    std::vector<T> acceleration(n), wt(3);
+    for (int i = 0; i < n; ++i) acceleration[i] = T(a[i]);
+    for (int k = 0; k < 3; ++k) wt[k] = T(w[k]);
+    InverseDynamics(chain_, pose, y + n, acceleration.data(), chain_.gravity, r);
+    std::vector<T> force_torque(n, sdk::Constant<T>(0.0));
+    AddFrameForceTorques(chain_, pose, disturbance_frame(), wt.data(), force_torque.data());
+    for (int i = 0; i < n; ++i) {
+      r[i] = r[i] + sdk::Constant<T>(chain_.joints[i].damping) * y[n + i] - force_torque[i];
+    }
+    return true;
+  };
+  std::vector<double> r_value(n), dr(static_cast<size_t>(n) * nx);
+  if (!ChunkedJacobian<kLanes, Precise>(residual, nx, n, z.data(), r_value.data(), dr.data())) {
+    return false;
+  }
+  // J^T (n x 3) at q, in long double.
+  const ChainPose<Precise> pose = ForwardKinematics(chain_, zp.data());
+  const Vec3<Precise> p = pose.Point(disturbance_frame().body, disturbance_frame().position);
+  std::vector<Precise> jt(static_cast<size_t>(n) * 3, 0.0L);
+  for (int j = 1; j <= disturbance_frame().body; ++j) {
+    const Vec3<Precise> column = PointJacobianColumn(chain_, pose, j, p);
+    for (int k = 0; k < 3; ++k) jt[(j - 1) * 3 + k] = column[k];
+  }
+  // The columns of -dr/dz, each solved with M: column c of da/dz.
+  const std::vector<Precise> M = MassMatrix(chain_, pose);
+  std::vector<Precise> column(n);
+  for (int c = 0; c < nz; ++c) {
+    for (int i = 0; i < n; ++i) {
+      if (c < nx) {
+        column[i] = -static_cast<Precise>(dr[static_cast<size_t>(i) * nx + c]);
+      } else if (c < nx + n) {
+        column[i] = c - nx == i ? 1.0L : 0.0L;
+      } else {
+        column[i] = jt[static_cast<size_t>(i) * 3 + (c - nx - n)];
+      }
+    }
+    if (!CholeskySolve(n, M, column.data(), column.data())) return false;
+    for (int i = 0; i < n; ++i) {
+      jacobian[static_cast<size_t>(i) * nz + c] = c == n + i ? 1.0 : 0.0;  // d qd_i / dz_c
+      jacobian[static_cast<size_t>(n + i) * nz + c] = static_cast<double>(column[i]);
+    }
+  }
+  for (int i = 0; i < nx; ++i) xdot[i] = static_cast<double>(f[i]);
+  return true;
+}
+
 bool UrdfRobot::Jacobian(const double* x, const double* u, const double* w, double* xdot,
                          double* jacobian) const {
   const std::vector<double> z = Stack(x, u, w);
   const int nz = static_cast<int>(z.size()), nx = NumStates();
-  const auto f = [this](const auto* zz, auto* out) { return Evaluate(zz, out); };
-  return ChunkedJacobian<kLanes, Precise>(f, nz, nx, z.data(), xdot, jacobian) &&
-         AllFinite(xdot, nx) && AllFinite(jacobian, nx * nz);
+  JacobianMemo& memo = JacobianMemo::ForThisThread();
+  if (memo.Find(version_, z, xdot, jacobian)) return true;  // stored only when it succeeded
+  if (!ImplicitJacobian(z, xdot, jacobian) || !AllFinite(xdot, nx) ||
+      !AllFinite(jacobian, nx * nz)) {
+    return false;
+  }
+  memo.Store(version_, z, xdot, nx, jacobian);
+  return true;
 }
 
 bool UrdfRobot::Hessian(const double* x, const double* u, const double* w, double* xdot,

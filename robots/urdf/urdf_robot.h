@@ -29,6 +29,7 @@
 #ifndef DIRTREL_ROBOTS_URDF_URDF_ROBOT_H_
 #define DIRTREL_ROBOTS_URDF_URDF_ROBOT_H_
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -82,6 +83,9 @@ class UrdfRobot final : public RobotModel, public RobotOutputs {
   // f on z = [x; u; w] for any scalar (double, Jets).
   template <typename T>
   bool Evaluate(const T* z, T* xdot) const;
+  // xdot and d xdot / dz at z = [x; u; w] through the derivative of inverse dynamics
+  // (urdf_robot.cc).
+  bool ImplicitJacobian(const std::vector<double>& z, double* xdot, double* jacobian) const;
   // Output `output` (0 <= output < 2 * frames) at x, for any scalar.
   template <typename T>
   bool EvaluateOutput(int output, const T* x, T* y) const;
@@ -98,6 +102,8 @@ class UrdfRobot final : public RobotModel, public RobotOutputs {
   int disturbance_frame_;  // index into chain_.frames
   int payload_frame_;      // index into chain_.frames
   double payload_mass_;    // kg
+  // Changes with every parameter change: the key of Jacobian()'s memo (jacobian_memo.h).
+  std::uint64_t version_;
 };
 
 }  // namespace urdf

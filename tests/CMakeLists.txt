@@ -10,6 +10,7 @@ file(GLOB DIRTREL_TEST_PLUGINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plu
 foreach(src ${DIRTREL_TEST_PLUGINS})
   get_filename_component(name ${src} NAME_WE)
   dirtrel_add_robot_plugin(NAME ${name} SOURCES ${src} OUTPUT_DIRECTORY ${DIRTREL_TEST_PLUGIN_DIR})
+  target_include_directories(dirtrel_robot_${name} PRIVATE ${PROJECT_SOURCE_DIR})  # shared models
 endforeach()
 
 add_library(dirtrel_test_support INTERFACE)

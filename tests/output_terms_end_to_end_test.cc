@@ -11,6 +11,7 @@
 
 #include "plugins/loader.h"
 #include "solver/io/problem_file.h"
+#include "solver/output_report.h"
 #include "solver/prepare_problem.h"
 #include "solver/solve.h"
 
@@ -85,6 +86,20 @@ TEST(OutputTermsEndToEndTest, TheBobKeepsOutOfASphere) {
   EXPECT_GT(clearance, -1e-5);
   std::printf("sphere: smallest clearance %.3e m at the knots, T = %.4f s\n", clearance,
               (s.N - 1) * s.h);
+  // dirtrel_solve's summary lines (solver/output_report.h): the two equalities, then the
+  // sphere, with the clearance found above.
+  const std::vector<std::string> lines =
+      DescribeOutputTerms(p.problem, RobotOutputsOf(p.robot), s.x);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("terminal bob.position = [", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("(required [0, 0.5]; error "), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[2].rfind("output obstacle 0 (bob.position, sphere): smallest g ", 0), 0u)
+      << lines[2];
+  const size_t at = lines[2].find("|y - c| - r = ");
+  ASSERT_NE(at, std::string::npos) << lines[2];
+  // The same distance from the plugin's output and from Bob() here: a few roundings of
+  // O(1) numbers, 1e-12 m (the line has 10 significant digits).
+  EXPECT_NEAR(std::stod(lines[2].substr(at + 14)), clearance, 1e-12) << lines[2];
 }
 
 TEST(OutputTermsEndToEndTest, DirtrelKeepsTheFunnelOutOfTheSphere) {

@@ -11,6 +11,7 @@
 #include "solver/error.h"
 #include "solver/io/problem_file.h"
 #include "solver/prepare_problem.h"
+#include "tests/support/input_error.h"
 
 namespace dirtrel {
 namespace {
@@ -46,15 +47,7 @@ PreparedProblem Prepare(const std::string& text) {
   return PrepareProblem(ParseProblemYaml(text, kSource), {DIRTREL_PLUGIN_DIR});
 }
 
-std::string InputErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
+using testing::InputErrorOf;
 
 void ExpectContains(const std::string& message, const std::string& part) {
   EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;

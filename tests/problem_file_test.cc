@@ -6,6 +6,10 @@
 // mistake, and its InputError must name the file, the line and the field. Line numbers are
 // looked up in the file by content (LineOf), so a comment added above does not break the tests,
 // but a message that points at the wrong line does.
+#include "solver/io/problem_file.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -13,15 +17,13 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "plugins/loader.h"
 #include "solver/error.h"
-#include "solver/io/problem_file.h"
 #include "solver/prepare_problem.h"
 #include "solver/problem.h"
 #include "solver/problem_defaults.h"
 #include "solver/problem_validation.h"
+#include "tests/support/input_error.h"
 
 namespace dirtrel {
 namespace {
@@ -49,16 +51,7 @@ int LineOf(const std::string& path, const std::string& needle) {
   return 0;
 }
 
-// The message of the InputError that `action` throws; a test failure if it throws nothing.
-std::string InputErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
+using testing::InputErrorOf;
 
 // A valid pendulum problem to derive inline cases from.
 const char kMinimal[] = R"(robot: pendulum

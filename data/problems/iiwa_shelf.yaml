@@ -55,5 +55,10 @@ initial_guess:
   duration: 3.0                       # s, the middle of the time bounds
 solver:
   threads: 2
+  # The penalty's cap: at the default 1e9 the dynamics defects' penalty outgrows the torque
+  # cost by orders of magnitude and each inner solve creeps along the constraints (measured in
+  # docs/examples.md); at 1e4 the multipliers do the work.
+  max_rho: 1.0e4
+  max_outer_iterations: 80
 simulation:
   goal_tolerance: [.inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]

@@ -6,6 +6,8 @@
 // 2 bad input (the message says what to fix), 3 not converged (the best iterate is still
 // written, with "converged": false), 4 locally infeasible (written too; the unmet constraints
 // are listed).
+#include <gflags/gflags.h>
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -13,8 +15,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <gflags/gflags.h>
 
 #include "common/join.h"
 #include "plugins/loader.h"
@@ -28,11 +28,12 @@
 #include "solver/io/solution_check.h"
 #include "solver/io/solution_json.h"
 #include "solver/io/trajectory_csv.h"
+#include "solver/output_report.h"
 #include "solver/prepare_problem.h"
 #include "solver/problem_names.h"
 #include "solver/solve.h"
-#include "solver/transcription/initial_guess.h"
 #include "solver/tools/tool_main.h"
+#include "solver/transcription/initial_guess.h"
 
 DEFINE_string(problem, "", "Problem file (YAML), e.g. data/problems/pendulum.yaml. Required.");
 DEFINE_string(method, "", "dirtran or dirtrel (default: the problem file's, else dirtran).");
@@ -334,6 +335,10 @@ int Run() {
               s.max_violation, max_abs_u);
   std::printf("         first-order optimality: stationarity %.2e, complementarity %.2e\n",
               s.kkt_stationarity, s.kkt_complementarity);
+  for (const std::string& line :
+       dirtrel::DescribeOutputTerms(problem, dirtrel::RobotOutputsOf(robot), s.x)) {
+    std::printf("         %s\n", line.c_str());
+  }
   if (s.failed_evaluations > 0) {
     std::printf("         %lld failed evaluations in all (failed_evaluations in %s), the last: %s\n",
                 s.failed_evaluations, json.c_str(), s.last_failed_evaluation.c_str());

@@ -1,10 +1,6 @@
-// Test plugin "wrong_derivative": a damped pendulum-like system whose analytic Jacobian is
-// deliberately wrong in exactly one entry, for negative tests of the derivative checker
-// (tests/plugin_derivatives_test.cc) and, later, of dirtrel_check_plugin.
-//
-//   x = [position, velocity], u = [force], w = [push]
-//   f_0 = velocity
-//   f_1 = -k sin(position) - c velocity + (1 + position^2 / 10) force + push
+// Test plugin "wrong_derivative": the damped oscillator of damped_oscillator.h, whose analytic
+// Jacobian is deliberately wrong in exactly one entry, for negative tests of the derivative
+// checker (tests/plugin_derivatives_test.cc) and of dirtrel_check_plugin.
 //
 // THE WRONG ENTRY: d f_1 / d u (row 1, column nx + 0 = 2 of the Jacobian), which Jacobian()
 // reports as (1 + position^2 / 10) + 0.5, i.e. off by kJacobianError = 0.5. Every other entry,
@@ -13,42 +9,17 @@
 // nothing about the Hessian: differences of the wrong Jacobian see a constant offset, which
 // cancels.
 #include <cmath>
-#include <string>
-#include <vector>
 
 #include "dirtrel/sdk.h"
+#include "tests/plugins/damped_oscillator.h"
 
 namespace dirtrel_test_plugins {
 
-struct WrongDerivative {
+struct WrongDerivative : DampedOscillator<WrongDerivative> {
   static constexpr const char* kName = "wrong_derivative";
-  static constexpr int kNx = 2;
-  static constexpr int kNu = 1;
-  static constexpr int kNw = 1;
-  static constexpr int kNq = 1;
-  static std::vector<std::string> StateNames() { return {"position", "velocity"}; }
-  static std::vector<std::string> InputNames() { return {"force"}; }
-  static std::vector<std::string> DisturbanceNames() { return {"push"}; }
 
   // The error added to d f_1 / d u.
   static constexpr double kJacobianError = 0.5;
-
-  double k = 2.0;  // stiffness, 1/s^2
-  double c = 0.3;  // damping, 1/s
-
-  static std::vector<dirtrel::sdk::Parameter<WrongDerivative>> ParameterList() {
-    return {{"k", "1/s^2", "stiffness", &WrongDerivative::k, dirtrel::sdk::kNonNegative},
-            {"c", "1/s", "damping", &WrongDerivative::c, dirtrel::sdk::kNonNegative}};
-  }
-
-  template <typename T>
-  bool Dynamics(const T* x, const T* u, const T* w, T* xdot) const {
-    using dirtrel::sdk::Constant;
-    const T gain = Constant<T>(1.0) + x[0] * x[0] / Constant<T>(10.0);
-    xdot[0] = x[1];
-    xdot[1] = -Constant<T>(k) * sin(x[0]) - Constant<T>(c) * x[1] + gain * u[0] + w[0];
-    return true;
-  }
 
   // Analytic Jacobian (row-major 2 x 4, z = [position, velocity, force, push]), right except
   // for d f_1 / d u.

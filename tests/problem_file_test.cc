@@ -6,6 +6,10 @@
 // mistake, and its InputError must name the file, the line and the field. Line numbers are
 // looked up in the file by content (LineOf), so a comment added above does not break the tests,
 // but a message that points at the wrong line does.
+#include "solver/io/problem_file.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -13,11 +17,8 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "plugins/loader.h"
 #include "solver/error.h"
-#include "solver/io/problem_file.h"
 #include "solver/prepare_problem.h"
 #include "solver/problem.h"
 #include "solver/problem_defaults.h"

@@ -494,7 +494,7 @@ PluginCheckReport CheckPluginDerivativesAt(const RobotModel& robot,
                                            const std::vector<std::vector<double>>& points) {
   PluginCheckReport report;
   report.robot = robot.Name();
-  Checker checker(robot, &report);
+  Checker checker(robot, nullptr, &report);  // the dynamics only
   if (!checker.CheckStructure()) return report;
   const size_t nz = static_cast<size_t>(checker.nx() + checker.nu() + checker.nw());
   for (size_t p = 0; p < points.size(); ++p) {

@@ -222,10 +222,15 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                 "  keep the states away from that region with state_bounds.\n",
                 s.failed_evaluations, s.last_failed_evaluation.c_str());
   }
+  // The interior-point method counts its iterations against --max_inner_iterations.
+  const char* budget = problem.solver.nlp_solver == dirtrel::NlpSolver::kInteriorPoint &&
+                               problem.method == dirtrel::Method::kDirtran
+                           ? "--max_inner_iterations"
+                           : "--max_iterations";
   if (s.max_violation > problem.solver.tolerance) {
     std::printf("  The constraints are still violated (max %.2e > tolerance %.2e): raise\n"
-                "  --max_iterations, or start from a better --initial_guess.\n",
-                s.max_violation, problem.solver.tolerance);
+                "  %s, or start from a better --initial_guess.\n",
+                s.max_violation, problem.solver.tolerance, budget);
   } else if (problem.method == dirtrel::Method::kDirtrel) {
     // The projected LM alone converged every case of docs/benchmarks.md's lifted benchmark;
     // auto and ceres did not.
@@ -240,8 +245,9 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                   : "  --inner_solver=projected (it converged every case of the benchmark), or\n",
         projected ? ", or --inner_solver=auto (switches inner solvers on a stall)" : "");
   } else {
-    std::printf("  Feasible but not optimal: raise --max_iterations, or start from a better\n"
-                "  --initial_guess.\n");
+    std::printf("  Feasible but not optimal: raise %s, or start from a better\n"
+                "  --initial_guess.\n",
+                budget);
   }
 }
 

@@ -215,11 +215,6 @@ TEST_P(LagrangianHessian, MatchesSecondDifferencesOfTheValues) {
     const Eigen::VectorXd w = Eigen::VectorXd::Random(b.rows);
     Eigen::MatrixXd h;
     ASSERT_TRUE(blocks.BlockHessian(int(k), w, &h)) << b.label;
-    std::vector<double*> entry;
-    const std::vector<int32_t>& sizes = b.raw.function->parameter_block_sizes();
-    for (size_t q = 0; q < sizes.size(); ++q) {
-      for (int j = 0; j < sizes[q]; ++j) entry.push_back(b.raw.parameters[q] + j);
-    }
     Eigen::VectorXd r(b.rows);
     auto phi = [&] {
       EXPECT_TRUE(b.raw.function->Evaluate(b.raw.parameters.data(), r.data(), nullptr));
@@ -229,8 +224,8 @@ TEST_P(LagrangianHessian, MatchesSecondDifferencesOfTheValues) {
     Eigen::MatrixXd second(n, n);
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0; j < n; ++j) {
-        double* a = entry[size_t(b.local[size_t(i)])];
-        double* c = entry[size_t(b.local[size_t(j)])];
+        double* a = b.Coordinate(size_t(i));
+        double* c = b.Coordinate(size_t(j));
         const double a0 = *a, c0 = *c;
         const double ea = 1e-4 * (1.0 + std::abs(a0)), ec = 1e-4 * (1.0 + std::abs(c0));
         double sum = 0.0;

@@ -11,6 +11,7 @@
 #include <ceres/solver.h>
 
 #include "solver/interrupt.h"
+#include "solver/optimizer/lagrangian_hessian.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
 
@@ -54,18 +55,6 @@ double Infeasibility(const NlpBlocks& nlp, const VectorXd& s) {
   return nlp.Equalities().lpNorm<1>() + (nlp.Inequalities() - s).lpNorm<1>();
 }
 
-// J_b v over each block of `kind`, stacked by that kind's rows.
-VectorXd Times(const NlpBlocks& nlp, Kind kind, int rows, const VectorXd& v) {
-  VectorXd out(rows);
-  for (const NlpBlocks::Block& b : nlp.blocks()) {
-    if (b.kind != kind) continue;
-    VectorXd local(Eigen::Index(b.columns.size()));
-    for (size_t j = 0; j < b.columns.size(); ++j) local[Eigen::Index(j)] = v[b.columns[j]];
-    out.segment(b.first_row, b.rows) = b.jacobian * local;
-  }
-  return out;
-}
-
 // Slacks for the constraint values g, pushed inside (IPOPT's kappa_1 = 1e-2).
 VectorXd PushedInside(const VectorXd& g) {
   return g.unaryExpr([](double v) { return std::max(v, 1e-2 * std::max(1.0, std::abs(v))); });
@@ -97,12 +86,13 @@ struct KktError {
   double max() const { return std::max({stationarity, feasibility, complementarity}); }
 };
 
-// IPOPT's scaled error of the barrier problem with parameter mu (mu = 0: the NLP's).
-KktError Error(const NlpBlocks& nlp, const VectorXd& s, const VectorXd& lambda, const VectorXd& y,
-               double mu) {
+// IPOPT's scaled error of the barrier problem with parameter mu (mu = 0: the NLP's), at the
+// last evaluation; grad_f = nlp.Gradient() there.
+KktError Error(const NlpBlocks& nlp, const VectorXd& grad_f, const VectorXd& s,
+               const VectorXd& lambda, const VectorXd& y, double mu) {
   constexpr double kSmax = 100.0;
   const VectorXd grad =
-      nlp.Gradient() + nlp.EqualityTransposeTimes(lambda) - nlp.InequalityTransposeTimes(y);
+      grad_f + nlp.EqualityTransposeTimes(lambda) - nlp.InequalityTransposeTimes(y);
   KktError e;
   const double m = double(lambda.size() + y.size());
   const double multipliers = lambda.lpNorm<1>() + y.lpNorm<1>();
@@ -128,7 +118,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   AugmentedLagrangianResult result;
   NlpBlocks nlp(problem);
-  const int n = nlp.num_variables(), me = nlp.num_equalities(), mi = nlp.num_inequalities();
+  const int n = nlp.num_variables(), me = nlp.num_equalities();
 
   std::string failed;
   if (!nlp.Evaluate(true, &failed)) {
@@ -174,7 +164,8 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       best_lambda = lambda;
       best_y = y;
     }
-    const KktError e0 = Error(nlp, s, lambda, y, 0.0);
+    const VectorXd grad_f = nlp.Gradient();
+    const KktError e0 = Error(nlp, grad_f, s, lambda, y, 0.0);
     if (violation <= options.tolerance &&
         std::max(e0.stationarity, e0.complementarity) <= options.optimality_tolerance) {
       result.converged = true;
@@ -191,37 +182,24 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     // The barrier parameter falls while its problem is solved to 10 mu (several times in one
     // iteration if the error allows).
-    while (mu > mu_min && Error(nlp, s, lambda, y, mu).max() <= 10.0 * mu) {
+    while (mu > mu_min && Error(nlp, grad_f, s, lambda, y, mu).max() <= 10.0 * mu) {
       mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
     }
 
-    // The eliminated Newton matrix, block by block.
+    // The eliminated Newton matrix: the Lagrangian's Hessian (the inequality multipliers are
+    // -y in L = f + lambda' c - y' g), plus J_c' J_c / delta_c and J_g' Sigma J_g.
     const VectorXd sigma = y.cwiseQuotient(s);
-    assembly.SetZero();
-    bool hessian_ok = true;
-    for (size_t k = 0; k < nlp.blocks().size() && hessian_ok; ++k) {
-      const NlpBlocks::Block& b = nlp.blocks()[k];
-      if (b.columns.empty()) continue;
-      Eigen::MatrixXd h;
-      VectorXd w;
-      Eigen::MatrixXd gram;
-      if (b.kind == Kind::kCost) {
-        w = b.value;
-        gram = b.jacobian.transpose() * b.jacobian;
-      } else if (b.kind == Kind::kEquality) {
-        w = lambda.segment(b.first_row, b.rows);
-        gram = b.jacobian.transpose() * b.jacobian / options.delta_c;
-      } else {
-        w = -y.segment(b.first_row, b.rows);
-        gram =
-            b.jacobian.transpose() * sigma.segment(b.first_row, b.rows).asDiagonal() * b.jacobian;
-      }
-      if (w.lpNorm<Eigen::Infinity>() > 0.0) {
-        hessian_ok = nlp.BlockHessian(int(k), w, &h);
-        gram += h;
-      }
-      assembly.Add(int(k), gram);
-    }
+    const bool hessian_ok = AssembleLagrangianHessian(
+        nlp, 1.0, lambda, -y,
+        [&](const NlpBlocks::Block& b, Eigen::MatrixXd* block) {
+          if (b.kind == Kind::kEquality) {
+            *block += b.jacobian.transpose() * b.jacobian / options.delta_c;
+          } else if (b.kind == Kind::kInequality) {
+            *block += b.jacobian.transpose() * sigma.segment(b.first_row, b.rows).asDiagonal() *
+                      b.jacobian;
+          }
+        },
+        &assembly);
     if (!hessian_ok) {
       result.status = OuterLoopStatus::kFailed;
       result.failure = "could not evaluate the Hessian of a block near the current iterate";
@@ -230,8 +208,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     const VectorXd c = nlp.Equalities();
     g = nlp.Inequalities();
     const VectorXd rhs =
-        -nlp.Gradient() -
-        nlp.InequalityTransposeTimes(sigma.cwiseProduct(g - s) - mu * s.cwiseInverse()) -
+        -grad_f - nlp.InequalityTransposeTimes(sigma.cwiseProduct(g - s) - mu * s.cwiseInverse()) -
         nlp.EqualityTransposeTimes(c) / options.delta_c;
     // Inertia correction: the smallest delta_w (0, else from a third of the last one up by
     // factors of 8) for which the matrix is positive definite.
@@ -263,13 +240,12 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     if (delta_w > 0.0) delta_w_last = delta_w;
     const VectorXd dz = cholesky.solve(rhs);
-    const VectorXd lambda_plus = (Times(nlp, Kind::kEquality, me, dz) + c) / options.delta_c;
-    const VectorXd ds = Times(nlp, Kind::kInequality, mi, dz) + g - s;
+    const VectorXd lambda_plus = (nlp.EqualityTimes(dz) + c) / options.delta_c;
+    const VectorXd ds = nlp.InequalityTimes(dz) + g - s;
     const VectorXd dy = mu * s.cwiseInverse() - y - sigma.cwiseProduct(ds);
 
     const double tau = std::max(0.99, 1.0 - mu);
     const double alpha_y = FractionToBoundary(y, dy, tau);
-    const VectorXd grad_f = nlp.Gradient();
     const double theta = Infeasibility(nlp, s);
     const double phi = BarrierObjective(nlp, s, mu);
     const double slope = grad_f.dot(dz) - mu * ds.cwiseQuotient(s).sum();
@@ -325,7 +301,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
             nlp.InequalityTransposeTimes(sigma.cwiseProduct(r_soc) - mu * s.cwiseInverse()) -
             nlp.EqualityTransposeTimes(c_soc) / options.delta_c;
         const VectorXd dz_soc = cholesky.solve(rhs_soc);
-        const VectorXd ds_soc = Times(nlp, Kind::kInequality, mi, dz_soc) + r_soc;
+        const VectorXd ds_soc = nlp.InequalityTimes(dz_soc) + r_soc;
         const double alpha_soc = FractionToBoundary(s, ds_soc, tau);
         if (try_step(dz_soc, ds_soc, alpha_soc, &f_type, &theta_t)) {
           step_z = dz_soc;
@@ -366,7 +342,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       rec.rho = mu;
       rec.inner_iterations = trials;
       rec.seconds = elapsed();
-      rec.stationarity = Error(nlp, s, lambda, y, 0.0).stationarity;
+      rec.stationarity = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0).stationarity;
       result.history.push_back(rec);
       if (on_iteration) on_iteration(rec);
       continue;
@@ -407,7 +383,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     rec.inner_iterations = trials + 1;
     rec.step_norm = alpha * (step_z.size() ? step_z.lpNorm<Eigen::Infinity>() : 0.0);
     rec.seconds = elapsed();
-    rec.stationarity = Error(nlp, s, lambda, y, 0.0).stationarity;
+    rec.stationarity = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0).stationarity;
     result.history.push_back(rec);
     if (on_iteration) on_iteration(rec);
     if (failed_searches >= 5) {
@@ -438,7 +414,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   // The KKT residual with this method's own multipliers (MeasureKktResidual's estimates from
   // lambda and rho are the augmented Lagrangian's, not these).
   if (nlp.Evaluate(true, nullptr)) {
-    const KktError e = Error(nlp, s, lambda, y, 0.0);
+    const KktError e = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0);
     result.kkt.stationarity = e.stationarity;
     result.kkt.complementarity = y.size() ? s.cwiseProduct(y).lpNorm<Eigen::Infinity>() : 0.0;
     result.kkt.feasibility = result.violation.max();

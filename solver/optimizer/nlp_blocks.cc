@@ -35,13 +35,12 @@ NlpBlocks::NlpBlocks(PenalizedProblem* problem) {
     const std::vector<int32_t>& sizes = raw.function->parameter_block_sizes();
     for (size_t k = 0; k < raw.parameters.size(); ++k) {
       const auto it = offset.find(raw.parameters[k]);
-      for (int j = 0; j < sizes[k]; ++j) {
-        if (it != offset.end()) {
-          b.local.push_back(b.local_size);
-          b.columns.push_back(it->second + j);
-        }
-        ++b.local_size;
+      for (int j = 0; j < sizes[k] && it != offset.end(); ++j) {
+        b.parameter.push_back(int(k));
+        b.entry.push_back(j);
+        b.columns.push_back(it->second + j);
       }
+      b.local_size += sizes[k];
     }
     b.value.resize(b.rows);
     b.jacobian.resize(b.rows, Eigen::Index(b.columns.size()));
@@ -78,36 +77,27 @@ void NlpBlocks::Scatter(const Eigen::VectorXd& z) {
 bool NlpBlocks::EvaluateBlock(const Block& block, double* value, Eigen::MatrixXd* jacobian) const {
   const std::vector<int32_t>& sizes = block.raw.function->parameter_block_sizes();
   // Row-major Jacobians of every parameter block, constant ones included (then unused).
-  std::vector<double> full;
-  std::vector<double*> jacobians;
   if (jacobian) {
-    full.assign(size_t(block.rows) * size_t(block.local_size), 0.0);
-    int at = 0;
-    for (int32_t s : sizes) {
-      jacobians.push_back(full.data() + size_t(at) * size_t(block.rows));
-      at += s;
+    scratch_.resize(size_t(block.rows) * size_t(block.local_size));
+    pointers_.resize(sizes.size());
+    size_t at = 0;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      pointers_[k] = scratch_.data() + at * size_t(block.rows);
+      at += size_t(sizes[k]);
     }
   }
   if (!block.raw.function->Evaluate(block.raw.parameters.data(), value,
-                                    jacobian ? jacobians.data() : nullptr)) {
+                                    jacobian ? pointers_.data() : nullptr)) {
     return false;
   }
   for (int i = 0; i < block.rows; ++i) {
     if (!std::isfinite(value[i])) return false;
   }
   if (!jacobian) return true;
-  // Local coordinate l lies in parameter block k at entry l - start(k).
-  std::vector<int> block_of(size_t(block.local_size)), start(sizes.size());
-  for (size_t k = 0, at = 0; k < sizes.size(); at += size_t(sizes[k]), ++k) {
-    start[k] = int(at);
-    for (int j = 0; j < sizes[k]; ++j) block_of[at + size_t(j)] = int(k);
-  }
-  for (size_t j = 0; j < block.local.size(); ++j) {
-    const int l = block.local[j];
-    const int k = block_of[size_t(l)];
+  for (size_t j = 0; j < block.columns.size(); ++j) {
+    const size_t k = size_t(block.parameter[j]);
     for (int i = 0; i < block.rows; ++i) {
-      const double v =
-          jacobians[size_t(k)][size_t(i) * size_t(sizes[size_t(k)]) + size_t(l - start[size_t(k)])];
+      const double v = pointers_[k][size_t(i) * size_t(sizes[k]) + size_t(block.entry[j])];
       if (!std::isfinite(v)) return false;
       (*jacobian)(i, Eigen::Index(j)) = v;
     }
@@ -151,6 +141,24 @@ Eigen::VectorXd NlpBlocks::TransposeTimes(Kind kind, const Eigen::VectorXd& v) c
   return out;
 }
 
+Eigen::VectorXd NlpBlocks::Times(Kind kind, int rows, const Eigen::VectorXd& v) const {
+  Eigen::VectorXd out(rows);
+  for (const Block& b : blocks_) {
+    if (b.kind != kind) continue;
+    Eigen::VectorXd local(Eigen::Index(b.columns.size()));
+    for (size_t j = 0; j < b.columns.size(); ++j) local[Eigen::Index(j)] = v[b.columns[j]];
+    out.segment(b.first_row, b.rows) = b.jacobian * local;
+  }
+  return out;
+}
+
+Eigen::VectorXd NlpBlocks::EqualityTimes(const Eigen::VectorXd& v) const {
+  return Times(Kind::kEquality, num_equalities_, v);
+}
+Eigen::VectorXd NlpBlocks::InequalityTimes(const Eigen::VectorXd& v) const {
+  return Times(Kind::kInequality, num_inequalities_, v);
+}
+
 Eigen::VectorXd NlpBlocks::Gradient() const {
   return TransposeTimes(Kind::kCost, Stack(Kind::kCost, num_costs_));
 }
@@ -170,16 +178,10 @@ bool NlpBlocks::BlockHessian(int index, const Eigen::VectorXd& w, Eigen::MatrixX
   const Eigen::Index n = Eigen::Index(b.columns.size());
   hessian->setZero(n, n);
   const double step = std::cbrt(std::numeric_limits<double>::epsilon());
-  // The parameter entry of each free local coordinate.
-  const std::vector<int32_t>& sizes = b.raw.function->parameter_block_sizes();
-  std::vector<double*> entry;
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    for (int j = 0; j < sizes[k]; ++j) entry.push_back(b.raw.parameters[k] + j);
-  }
   Eigen::VectorXd value(b.rows);
   Eigen::MatrixXd jacobian(b.rows, n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    double* x = entry[size_t(b.local[size_t(j)])];
+    double* x = b.Coordinate(size_t(j));
     const double x0 = *x, dx = step * (1.0 + std::abs(x0));
     *x = x0 + dx;
     bool ok = EvaluateBlock(b, value.data(), &jacobian);

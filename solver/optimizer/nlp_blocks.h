@@ -33,10 +33,12 @@ class NlpBlocks {
     int constraint = -1;  // index into PenalizedProblem::constraint_block (else -1)
     int first_row = 0;    // in r (costs), c or g
     int rows = 0;
-    // The block's local coordinates (its parameter blocks' entries, concatenated) that are
-    // variables, and their columns in z.
-    std::vector<int> local, columns;
-    int local_size = 0;  // all local coordinates, constant ones included
+    // The block's free coordinates (the entries of its parameter blocks that are variables):
+    // for each, its parameter block (index into raw.parameters), its entry in that block, and
+    // its column in z.
+    std::vector<int> parameter, entry, columns;
+    int local_size = 0;  // the entries of all its parameter blocks, constant ones included
+    double* Coordinate(size_t j) const { return raw.parameters[size_t(parameter[j])] + entry[j]; }
     // At the last Evaluate: the values, and the Jacobian rows x columns.size() (free
     // coordinates only).
     Eigen::VectorXd value;
@@ -66,6 +68,9 @@ class NlpBlocks {
   // J_c' a (a: one entry per equality row) and J_g' b (one per inequality row).
   Eigen::VectorXd EqualityTransposeTimes(const Eigen::VectorXd& a) const;
   Eigen::VectorXd InequalityTransposeTimes(const Eigen::VectorXd& b) const;
+  // J_c v and J_g v (v: one entry per variable).
+  Eigen::VectorXd EqualityTimes(const Eigen::VectorXd& v) const;
+  Eigen::VectorXd InequalityTimes(const Eigen::VectorXd& v) const;
 
   // The Hessian of w' r_b in block b's free coordinates (columns.size() square) at the current
   // parameter values, by central differences of the exact gradient J_b' w, symmetrised. The
@@ -77,9 +82,15 @@ class NlpBlocks {
   bool EvaluateBlock(const Block& block, double* value, Eigen::MatrixXd* jacobian) const;
   // Sums J' v over the blocks of `kind` (v indexed by that kind's rows).
   Eigen::VectorXd TransposeTimes(Kind kind, const Eigen::VectorXd& v) const;
+  // J v over the blocks of `kind`, stacked by that kind's `rows` rows.
+  Eigen::VectorXd Times(Kind kind, int rows, const Eigen::VectorXd& v) const;
   Eigen::VectorXd Stack(Kind kind, int rows) const;
 
   std::vector<Block> blocks_;
+  // EvaluateBlock's row-major Jacobians and their pointers (so one NlpBlocks is not for
+  // concurrent use).
+  mutable std::vector<double> scratch_;
+  mutable std::vector<double*> pointers_;
   std::vector<double*> parameters_;  // the free parameter blocks, in column order
   std::vector<int> sizes_, offsets_;
   int num_variables_ = 0, num_costs_ = 0, num_equalities_ = 0, num_inequalities_ = 0;

@@ -8,6 +8,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "solver/optimizer/lagrangian_hessian.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
 
@@ -118,27 +119,12 @@ class BlocksNlp : public Ipopt::TNLP {
       return true;
     }
     if (!At(n, x, new_x)) return false;
-    assembly_->SetZero();
     const Index me = nlp_.num_equalities();
-    for (size_t k = 0; k < nlp_.blocks().size(); ++k) {
-      const NlpBlocks::Block& b = nlp_.blocks()[k];
-      if (b.columns.empty()) continue;
-      Eigen::VectorXd w(b.rows);
-      Eigen::MatrixXd block =
-          Eigen::MatrixXd::Zero(Eigen::Index(b.columns.size()), Eigen::Index(b.columns.size()));
-      if (b.kind == Kind::kCost) {
-        w = obj_factor * b.value;
-        block = obj_factor * b.jacobian.transpose() * b.jacobian;
-      } else {
-        const Index row0 = (b.kind == Kind::kEquality ? 0 : me) + b.first_row;
-        for (int i = 0; i < b.rows; ++i) w[i] = lambda[row0 + i];
-      }
-      if (w.lpNorm<Eigen::Infinity>() > 0.0) {
-        Eigen::MatrixXd second;
-        if (!nlp_.BlockHessian(int(k), w, &second)) return false;
-        block += second;
-      }
-      assembly_->Add(int(k), block);
+    const Eigen::Map<const Eigen::VectorXd> lambda_c(lambda, me);
+    const Eigen::Map<const Eigen::VectorXd> lambda_g(lambda + me, nlp_.num_inequalities());
+    if (!AssembleLagrangianHessian(nlp_, obj_factor, lambda_c, lambda_g, nullptr,
+                                   assembly_.get())) {
+      return false;
     }
     Eigen::Map<Eigen::VectorXd>(values, h.nonZeros()) =
         Eigen::Map<const Eigen::VectorXd>(h.valuePtr(), h.nonZeros());

@@ -1,6 +1,5 @@
 #include "solver/tools/nlp_benchmark.h"
 
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -65,7 +64,6 @@ int NlpMode(const std::vector<std::pair<std::string, int>>& cases, int max_itera
     ProblemFile loaded = LoadProblemFile(file);
     loaded.problem.knots = knots;
     PreparedProblem p = PrepareProblem(std::move(loaded), RobotSearchPath(""));
-    using Clock = std::chrono::steady_clock;
     const Run al = Measure(p, [](PenalizedProblem* pp, const Problem& problem) {
       const AugmentedLagrangianResult r =
           SolveAugmentedLagrangian(pp, OuterLoopOptions(problem), nullptr);
@@ -75,10 +73,8 @@ int NlpMode(const std::vector<std::pair<std::string, int>>& cases, int max_itera
       InteriorPointOptions options;
       options.tolerance = problem.solver.tolerance;
       options.max_iterations = max_iterations;
-      const auto start = Clock::now();
       const AugmentedLagrangianResult r = SolveInteriorPoint(pp, options, nullptr);
-      return Run{r.converged, r.outer_iterations,
-                 std::chrono::duration<double>(Clock::now() - start).count()};
+      return Run{r.converged, r.outer_iterations, r.seconds};
     });
     std::printf("| %s | %d | %s | %s |", file.c_str(), knots, Cell(al).c_str(), Cell(ip).c_str());
 #ifdef DIRTREL_HAVE_IPOPT

@@ -71,6 +71,13 @@ class ProblemChecker {
     throw InputError(Location(problem_.source, lines_, field) + message);
   }
 
+  // An obstacle's radius at `field`: finite, positive and at most kMaxMagnitude.
+  void CheckRadius(const std::string& field, double radius) const {
+    if (!std::isfinite(radius) || !(radius > 0.0) || radius > kMaxMagnitude) {
+      Fail(field, "is " + Num(radius) + "; give a positive radius");
+    }
+  }
+
   void Run() const {
     CheckRobotDimensions();
     CheckHorizon();
@@ -305,9 +312,7 @@ class ProblemChecker {
         Fail(field + ".center", "is limited to magnitude " + std::string(kMaxMagnitudeText) +
                                     " per coordinate (README, \"Input limits\")");
       }
-      if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
-        Fail(field + ".radius", "is " + Num(o.radius) + "; give a positive radius");
-      }
+      CheckRadius(field + ".radius", o.radius);
       CheckKnotRange(field + ".knots", o.first_knot, o.last_knot);
     }
   }
@@ -354,9 +359,7 @@ class ProblemChecker {
       switch (o.shape) {
         case ObstacleShape::kSphere:
           CheckVector(o.center, space, field + ".sphere.center");
-          if (!std::isfinite(o.radius) || !(o.radius > 0.0) || o.radius > kMaxMagnitude) {
-            Fail(field + ".sphere.radius", "is " + Num(o.radius) + "; give a positive radius");
-          }
+          CheckRadius(field + ".sphere.radius", o.radius);
           break;
         case ObstacleShape::kBox:
           CheckVector(o.lower, space, field + ".box.lower");

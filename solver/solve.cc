@@ -385,7 +385,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   const bool stalled = r.status == OuterLoopStatus::kMaxIterations ||
                        r.status == OuterLoopStatus::kStalled ||
                        r.status == OuterLoopStatus::kInfeasible;
-  if (!r.converged && stalled) s.derivative_check = CheckDerivativesAtKnots(*robot, s.x, s.u);
+  if (stalled) s.derivative_check = CheckDerivativesAtKnots(*robot, s.x, s.u);
   s.solve_seconds = Seconds(start);
   return s;
 }

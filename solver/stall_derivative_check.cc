@@ -19,7 +19,6 @@ DerivativeCheckRecord CheckDerivativesAtKnots(const RobotModel& robot, const Eig
   const int m = std::min(count, intervals);
   for (int j = 0; j < m; ++j) {
     const int k = m == 1 ? 0 : static_cast<int>(std::lround(j * (intervals - 1) / double(m - 1)));
-    if (!out.knots.empty() && out.knots.back() == k) continue;
     out.knots.push_back(k);
   }
   out.ran = true;

@@ -27,10 +27,10 @@ foreach(src ${DIRTREL_TESTS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE dirtrel_solver dirtrel_test_support GTest::gtest_main)
   dirtrel_set_warnings(${name})
-  # Tests need the plugins (and the solver binary, for command-line tests) to be built.
+  # Tests need the plugins (and the programs, for command-line tests) to be built.
   add_dependencies(${name} dirtrel_robot_pendulum dirtrel_robot_cartpole dirtrel_robot_linear
                            dirtrel_robot_quadrotor dirtrel_robot_urdf
-                           dirtrel_solve)
+                           dirtrel_solve dirtrel_simulate)
   foreach(p ${DIRTREL_TEST_PLUGINS})
     get_filename_component(pname ${p} NAME_WE)
     add_dependencies(${name} dirtrel_robot_${pname})

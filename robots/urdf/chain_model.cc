@@ -1,5 +1,10 @@
 #include "robots/urdf/chain_model.h"
 
+#include <string>
+#include <vector>
+
+#include "common/join.h"
+
 namespace dirtrel {
 namespace urdf {
 
@@ -27,17 +32,10 @@ BodyInertia BodyInertia::Transformed(const Eigen::Matrix3d& rotation,
   return out;
 }
 
-const Frame* ChainModel::FindFrame(const std::string& name) const {
-  for (const Frame& f : frames) {
-    if (f.name == name) return &f;
-  }
-  return nullptr;
-}
-
 std::string ChainModel::FrameNames() const {
-  std::string out;
-  for (const Frame& f : frames) out += (out.empty() ? "" : ", ") + f.name;
-  return out;
+  std::vector<std::string> names;
+  for (const Frame& f : frames) names.push_back(f.name);
+  return Join(names);
 }
 
 }  // namespace urdf

@@ -61,8 +61,6 @@ struct ChainModel {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // world frame, m / s^2
 
   int NumJoints() const { return static_cast<int>(joints.size()); }
-  // The frame called `name`, or nullptr.
-  const Frame* FindFrame(const std::string& name) const;
   // Names of every frame, comma-separated (for messages).
   std::string FrameNames() const;
 };

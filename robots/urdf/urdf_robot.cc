@@ -153,12 +153,11 @@ bool UrdfRobot::SetParameter(const std::string& name, double value, std::string*
   }
   if (name == "g") {
     chain_.gravity = Eigen::Vector3d(0.0, 0.0, -value);
-    version_ = NewModelVersion();
   } else {
     payload_mass_ = value;
-    version_ = NewModelVersion();
     UpdateBodies();
   }
+  version_ = NewModelVersion();
   return true;
 }
 

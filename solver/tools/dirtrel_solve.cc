@@ -394,9 +394,10 @@ int Run() {
   if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
     PrintNotConvergedHint(problem, s, json);
   }
-  if (s.status == "infeasible") PrintInfeasible(s, json);
+  const bool infeasible = s.status == "infeasible";
+  if (infeasible) PrintInfeasible(s, json);
   PrintDerivativeCheck(s, json);
-  if (s.status == "infeasible") return kExitInfeasible;
+  if (infeasible) return kExitInfeasible;
   return s.converged ? kExitConverged : kExitNotConverged;
 }
 

@@ -313,7 +313,7 @@ class JetRobot final : public RobotModel, public RobotOutputs {
   // Components of output `output`, or 0 when there is no such output.
   static int OutputSize(int output) {
     if constexpr (detail::HasOutputs<Model>::value) {
-      const std::vector<OutputInfo> list = Model::OutputList();
+      static const std::vector<OutputInfo> list = Model::OutputList();  // static: no parameters
       return output >= 0 && output < static_cast<int>(list.size()) ? list[output].size : 0;
     } else {
       return 0;

@@ -106,7 +106,8 @@ struct Solution {
   // Failed residual evaluations over the whole solve and the last one (as in the records).
   long long failed_evaluations = 0;
   std::string last_failed_evaluation;
-  // Status max_iterations, stalled or infeasible: the plugin's derivatives at the result.
+  // Status max_iterations, stalled, infeasible or failed in the outer loop: the plugin's
+  // derivatives at the result.
   DerivativeCheckRecord derivative_check;
 };
 

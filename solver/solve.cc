@@ -372,10 +372,11 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     s.converged = false;
     s.status = "failed: non-finite cost";
   }
-  // A wrong plugin derivative looks like a stall (stall_derivative_check.h): check them there.
-  const bool stalled = r.status == OuterLoopStatus::kMaxIterations ||
-                       r.status == OuterLoopStatus::kStalled ||
-                       r.status == OuterLoopStatus::kInfeasible;
+  // A wrong plugin derivative looks like a stall (stall_derivative_check.h): check them there,
+  // and where the inner solver failed without a step.
+  const bool stalled =
+      r.status == OuterLoopStatus::kMaxIterations || r.status == OuterLoopStatus::kStalled ||
+      r.status == OuterLoopStatus::kInfeasible || r.status == OuterLoopStatus::kFailed;
   if (!r.converged && stalled) s.derivative_check = CheckDerivativesAtKnots(*robot, s.x, s.u);
   s.solve_seconds = Seconds(start);
   return s;

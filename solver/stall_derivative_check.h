@@ -3,9 +3,10 @@
 // The solver follows the robot plugin's Jacobian() and Hessian() (dynamics/dynamics_bridge.h);
 // it never evaluates the derivatives of Dynamics() itself. A wrong entry therefore shows up only
 // as a stall: steps that do not reduce the merit function, an outer loop that ends with "raise
-// --max_iterations", or a violation that stops falling (status "infeasible"). So when a solve
-// ends that way, Solve() runs dirtrel_check_plugin's check (dirtrel/plugin_check.h,
-// CheckPluginDerivativesAt) at the best iterate on a few knots,
+// --max_iterations", a violation that stops falling (status "infeasible"), an inner solver
+// that fails without a step ("failed: ..."). So when a solve ends that way, Solve() runs
+// dirtrel_check_plugin's check (dirtrel/plugin_check.h, CheckPluginDerivativesAt) at the best
+// iterate on a few knots,
 //
 //   z_k = [x_k; u_k; w = 0]  for  k = round(j (N - 2) / (m - 1)),  j = 0 .. m - 1,
 //

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -91,6 +92,22 @@ TEST(OutputDirectory, ACompleteSetChecksAndAMixedOneDoesNot) {
   ::mkdir(elsewhere.c_str(), 0755);
   Write(elsewhere + "/solution.json", "{}\n");
   EXPECT_NO_THROW(RequireCompleteOutputSet(elsewhere + "/solution.json"));
+}
+
+// A damaged manifest: a message naming it. Before, a fingerprint that was not a string escaped
+// as a YAML exception (exit 1, "unexpected").
+TEST(OutputDirectory, ADamagedManifestIsNamed) {
+  const std::string dir = FreshDir("damaged");
+  const OutputDirectory out = OutputDirectory::Open(dir);
+  Publish(out, "1");
+  for (const std::string& manifest :
+       std::vector<std::string>{"{\"run_id\": \"r\", \"files\": {\"solution.json\": [1, 2]}}",
+                                "{\"files\": {}}", "[", std::string(100000, ' ')}) {
+    SCOPED_TRACE(manifest.substr(0, 40));
+    Write(dir + "/outputs.json", manifest);
+    const std::string problem = CheckOutputSet(dir);
+    EXPECT_EQ(problem.rfind(dir + "/outputs.json", 0), 0u) << problem;
+  }
 }
 
 TEST(OutputDirectory, DirtrelSolveRefusesAnOutputDirectoryInUseBeforeSolving) {

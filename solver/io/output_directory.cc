@@ -18,6 +18,7 @@
 
 #include "solver/error.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/bounded_file.h"
 #include "solver/io/json_writer.h"
 
 namespace dirtrel {
@@ -140,23 +141,27 @@ std::string CheckOutputSet(const std::string& dir) {
       "wait for that run)";
   if (!Exists(manifest)) return dir + ": the result files are not a complete set (no " +
                                 std::string(kOutputManifestName) + ")" + again;
-  YAML::Node files;
-  std::string run_id;
+  // Read bounded (a manifest is a few hundred bytes), every field's type checked inside the
+  // try: a damaged manifest is a message, not an escaping YAML exception.
+  constexpr std::uintmax_t kMaxManifestBytes = 64 << 10;
   try {
-    const YAML::Node root = YAML::LoadFile(manifest);
-    files = root["files"];
-    run_id = root["run_id"].as<std::string>();
+    const YAML::Node root =
+        YAML::Load(ReadBoundedFile(manifest, kMaxManifestBytes, "output manifest"));
+    const YAML::Node files = root["files"];
+    const std::string run_id = root["run_id"].as<std::string>();
+    for (const char* name : kSetFiles) {
+      const std::string path = dir + "/" + name;
+      const bool listed = files.IsMap() && files[name].IsDefined();
+      if (!listed && !Exists(path)) continue;
+      if (!listed || files[name].as<std::string>() != Fingerprint(path)) {
+        return path + " does not belong to run " + run_id + " (" + kOutputManifestName + ")" +
+               again;
+      }
+    }
   } catch (const YAML::Exception& e) {
     return manifest + ": cannot be read (" + std::string(e.what()) + ")" + again;
-  }
-  for (const char* name : kSetFiles) {
-    const std::string path = dir + "/" + name;
-    const bool listed = files.IsMap() && files[name].IsDefined();
-    if (!listed && !Exists(path)) continue;
-    if (!listed || files[name].as<std::string>() != Fingerprint(path)) {
-      return path + " does not belong to run " + run_id + " (" + kOutputManifestName + ")" +
-             again;
-    }
+  } catch (const InputError& e) {  // not a regular file, or too large
+    return e.what() + again;
   }
   return "";
 }

@@ -110,7 +110,7 @@ std::string SolutionToJson(const Solution& s) {
   }
 
   const DerivativeCheckRecord& check = s.derivative_check;
-  if (check.ran) {  // status max_iterations, stalled or infeasible
+  if (check.ran) {  // status max_iterations, stalled, infeasible or failed
     w.Key("derivative_check").BeginObject(Layout::kInline);
     w.Key("knots").Numbers(std::vector<double>(check.knots.begin(), check.knots.end()));
     w.Key("agree").Bool(check.agree);

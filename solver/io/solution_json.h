@@ -26,8 +26,9 @@
 //     "kkt": {"stationarity", "complementarity"},   first-order optimality at the result
 //                                           (constraints/kkt_residual.h; null: not measured)
 //     "derivative_check": {"knots", "agree", "worst_knot", "worst", "error_over_tolerance"},
-//                                           only after status max_iterations, stalled or
-//                                           infeasible: the plugin's derivatives at the result
+//                                           only after status max_iterations, stalled,
+//                                           infeasible or failed: the plugin's derivatives at
+//                                           the result
 //                                           (solver/stall_derivative_check.h)
 //     "history": [{"iteration", "phase", "cost", "max_violation", "rho",
 //                  "inner_iterations", "step_norm", "seconds", "stationarity"}, ...]

@@ -234,9 +234,9 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
   }
 }
 
-// After a stall (max_iterations, stalled, infeasible): whether the plugin's derivatives agree
-// with its dynamics at the result (solver/stall_derivative_check.h). A disagreement is the
-// likelier cause of the stall, so it goes to stderr.
+// After a stall (max_iterations, stalled, infeasible, a failed inner solve): whether the plugin's
+// derivatives agree with its dynamics at the result (solver/stall_derivative_check.h). A
+// disagreement is the likelier cause of the stall, so it goes to stderr.
 void PrintDerivativeCheck(const dirtrel::Solution& s, const std::string& json) {
   const dirtrel::DerivativeCheckRecord& c = s.derivative_check;
   if (!c.ran) return;

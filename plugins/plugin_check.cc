@@ -146,36 +146,54 @@ class Checker {
     }
 
     // Jacobian against central differences of Dynamics; Hessian against central differences
-    // of Jacobian, both along z_k.
+    // of Jacobian, both along z_k, at the steps h and h / 2. An entry off by more than its
+    // tolerance counts only where the two differences agree better than they agree with the
+    // analytic value: next to a singularity (a sqrt near its branch point, a NaN region's
+    // edge) the dynamics change on a scale below h and the differences are not to be trusted.
+    auto settled = [](double analytic, double numeric_h, double numeric_half, double tolerance) {
+      const double err = RelativeError(analytic, numeric_half);
+      return err <= tolerance || RelativeError(numeric_h, numeric_half) <= 0.5 * err ? err : 0.0;
+    };
     for (int k = 0; k < nz_; ++k) {
       const double step = 1e-6 * std::max(1.0, std::abs(z[k]));
-      std::vector<double> zp = z, zm = z;
-      zp[k] += step;
-      zm[k] -= step;
-      std::vector<double> fp(nx_), fm(nx_), jp(static_cast<size_t>(nx_) * nz_, 0.0),
-          jm(jp.size(), 0.0), scratch(nx_);
+      // Index 0: +-step; 1: +-step / 2.
+      std::vector<double> fp[2], fm[2], jp[2], jm[2];
+      std::vector<double> scratch(nx_);
       const std::string moved =
           " (moving " + namer_.Input(k) + " by +-" + FormatNumber(step) + ")" + where;
-      if (!Call(&RobotModel::Dynamics, zp, fp) || !Call(&RobotModel::Dynamics, zm, fm) ||
-          !AllFinite(fp) || !AllFinite(fm)) {
-        Problem("Dynamics() failed or returned a non-finite value next to the sample point" +
-                moved);
-        continue;
+      bool ok = true;
+      for (int half = 0; half < 2 && ok; ++half) {
+        const double d = half ? 0.5 * step : step;
+        std::vector<double> zp = z, zm = z;
+        zp[k] += d;
+        zm[k] -= d;
+        fp[half].assign(nx_, 0.0);
+        fm[half].assign(nx_, 0.0);
+        jp[half].assign(static_cast<size_t>(nx_) * nz_, 0.0);
+        jm[half].assign(jp[half].size(), 0.0);
+        if (!Call(&RobotModel::Dynamics, zp, fp[half]) ||
+            !Call(&RobotModel::Dynamics, zm, fm[half]) || !AllFinite(fp[half]) ||
+            !AllFinite(fm[half])) {
+          Problem("Dynamics() failed or returned a non-finite value next to the sample point" +
+                  moved);
+          ok = false;
+        } else if (!CallJacobian(zp, scratch, jp[half]) || !CallJacobian(zm, scratch, jm[half]) ||
+                   !AllFinite(jp[half]) || !AllFinite(jm[half])) {
+          Problem("Jacobian() failed or returned a non-finite value next to the sample point" +
+                  moved);
+          ok = false;
+        }
       }
-      if (!CallJacobian(zp, scratch, jp) || !CallJacobian(zm, scratch, jm) || !AllFinite(jp) ||
-          !AllFinite(jm)) {
-        Problem("Jacobian() failed or returned a non-finite value next to the sample point" +
-                moved);
-        continue;
-      }
+      if (!ok) continue;
       for (int i = 0; i < nx_; ++i) {
         // The Jacobians of both entry points (Jacobian() and Hessian()) are checked against
         // the numbers, so a message says which one is wrong.
-        const double numeric = (fp[i] - fm[i]) / (2 * step);
+        const double numeric_h = (fp[0][i] - fm[0][i]) / (2 * step);
+        const double numeric = (fp[1][i] - fm[1][i]) / step;
         const size_t ik = static_cast<size_t>(i) * nz_ + k;
         for (const bool of_hessian : {false, true}) {
           const double analytic = of_hessian ? e.hjac[ik] : e.jac[ik];
-          const double err = RelativeError(analytic, numeric);
+          const double err = settled(analytic, numeric_h, numeric, kPluginJacobianTolerance);
           Record(err, kPluginJacobianTolerance, &report_->max_jacobian_error,
                  &report_->worst_jacobian, [&] {
                    return "d " + namer_.Output(i) + " / d " + namer_.Input(k) +
@@ -185,9 +203,10 @@ class Checker {
         }
         for (int j = 0; j < nz_; ++j) {
           const size_t ij = static_cast<size_t>(i) * nz_ + j;
-          const double numeric2 = (jp[ij] - jm[ij]) / (2 * step);
+          const double numeric2_h = (jp[0][ij] - jm[0][ij]) / (2 * step);
+          const double numeric2 = (jp[1][ij] - jm[1][ij]) / step;
           const double analytic2 = e.hess[ij * nz_ + k];
-          const double err2 = RelativeError(analytic2, numeric2);
+          const double err2 = settled(analytic2, numeric2_h, numeric2, kPluginHessianTolerance);
           Record(err2, kPluginHessianTolerance, &report_->max_hessian_error,
                  &report_->worst_hessian, [&] {
                    return "d^2 " + namer_.Output(i) + " / d " + namer_.Input(j) + " d " +

@@ -47,8 +47,10 @@ enum class Formulation { kAuto, kReduced, kLifted };
 // DIRTRAN's NLP solver (DIRTRAN runs, and DIRTREL's warm start): the augmented-Lagrangian
 // outer loop around a least-squares inner solver (constraints/augmented_lagrangian.h), or the
 // primal-dual interior-point method with the exact Hessian of the Lagrangian
-// (optimizer/interior_point.h).
-enum class NlpSolver { kAugmentedLagrangian, kInteriorPoint };
+// (optimizer/interior_point.h), which hands over to the augmented-Lagrangian loop when it does
+// not converge. kAuto (default): the interior point for DIRTRAN runs, the augmented-Lagrangian
+// loop for DIRTREL's warm start (ResolveNlpSolver).
+enum class NlpSolver { kAuto, kAugmentedLagrangian, kInteriorPoint };
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -160,7 +162,7 @@ struct SolverSettings : OuterLoopSettings {
   bool analytic_lifted_jacobians = true;
   InnerSolver dirtrel_inner_solver = InnerSolver::kAuto;  // of the lifted formulation
   Formulation formulation = Formulation::kAuto;
-  NlpSolver nlp_solver = NlpSolver::kAugmentedLagrangian;
+  NlpSolver nlp_solver = NlpSolver::kAuto;
 };
 
 // How dirtrel_simulate judges a closed-loop run of this problem's plan (the `simulation`

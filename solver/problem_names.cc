@@ -76,6 +76,8 @@ const char* ToString(Formulation formulation) {
 
 const char* ToString(NlpSolver solver) {
   switch (solver) {
+    case NlpSolver::kAuto:
+      return "auto";
     case NlpSolver::kAugmentedLagrangian:
       return "augmented_lagrangian";
     case NlpSolver::kInteriorPoint:
@@ -95,7 +97,8 @@ constexpr InnerSolver kInnerSolvers[] = {InnerSolver::kProjected, InnerSolver::k
                                          InnerSolver::kAuto, InnerSolver::kQuasiNewton};
 constexpr Formulation kFormulations[] = {Formulation::kAuto, Formulation::kReduced,
                                          Formulation::kLifted};
-constexpr NlpSolver kNlpSolvers[] = {NlpSolver::kAugmentedLagrangian, NlpSolver::kInteriorPoint};
+constexpr NlpSolver kNlpSolvers[] = {NlpSolver::kAuto, NlpSolver::kAugmentedLagrangian,
+                                     NlpSolver::kInteriorPoint};
 
 // Finds `name` among the ToString names of `values`.
 template <typename Enum, size_t kCount>

@@ -102,6 +102,10 @@ struct Solution {
   // DIRTRAN's NLP solver (DIRTRAN runs and DIRTREL's warm start): "augmented_lagrangian" or
   // "interior_point".
   std::string nlp_solver;
+  // The NLP solver of each DIRTRAN run, in order: ["interior_point", "augmented_lagrangian"]
+  // when the interior point did not converge and the augmented-Lagrangian loop went on from
+  // its best iterate; empty when DIRTREL started from an initial guess.
+  std::vector<std::string> nlp_solver_stages;
   std::vector<OuterIterationRecord> history;
   // Status "infeasible": each constraint block not met at x, u, h and its violation, largest
   // first (README, "Exit codes").

@@ -30,21 +30,47 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// DIRTRAN on `vars` (in place), with the problem's NLP solver. The interior-point method's
-// iterations are bounded by max_inner_iterations.
+// DIRTRAN on `vars` (in place), with the problem's NLP solver; `stages` gets the NLP solver
+// of each run in order. The interior-point method's iterations are bounded by
+// max_inner_iterations. When it ends without converging (and was not interrupted), the
+// augmented-Lagrangian loop goes on from its best iterate, with multipliers from zero: that
+// loop's feasibility phase and infeasibility test (infeasibility_detector.h) then decide, and
+// its iterations and time add to the interior point's.
 AugmentedLagrangianResult RunDirtran(const Problem& problem, std::shared_ptr<RobotModel> robot,
                                      TrajectoryVariables* vars,
                                      const AugmentedLagrangianOptions& al,
-                                     const OuterIterationCallback& on_iteration) {
+                                     const OuterIterationCallback& on_iteration,
+                                     std::vector<std::string>* stages) {
   PenalizedProblem penalized;
   AddDirtranTerms(problem, robot, vars, &penalized);
-  if (problem.solver.nlp_solver == NlpSolver::kInteriorPoint) {
-    InteriorPointOptions ip;
-    ip.tolerance = al.tolerance;
-    ip.max_iterations = al.max_inner_iterations;
-    return SolveInteriorPoint(&penalized, ip, on_iteration);
+  if (ResolveNlpSolver(problem) == NlpSolver::kAugmentedLagrangian) {
+    stages->push_back(ToString(NlpSolver::kAugmentedLagrangian));
+    return SolveAugmentedLagrangian(&penalized, al, on_iteration);
   }
-  return SolveAugmentedLagrangian(&penalized, al, on_iteration);
+  InteriorPointOptions ip;
+  ip.tolerance = al.tolerance;
+  ip.max_iterations = al.max_inner_iterations;
+  stages->push_back(ToString(NlpSolver::kInteriorPoint));
+  const AugmentedLagrangianResult first = SolveInteriorPoint(&penalized, ip, on_iteration);
+  if (first.converged || first.status == OuterLoopStatus::kInterrupted) return first;
+  stages->push_back(ToString(NlpSolver::kAugmentedLagrangian));
+  penalized.ResetMultipliers();
+  auto continued = [&first](OuterIterationRecord rec) {
+    rec.iteration += first.outer_iterations;
+    rec.seconds += first.seconds;
+    return rec;
+  };
+  AugmentedLagrangianResult r =
+      SolveAugmentedLagrangian(&penalized, al, [&](const OuterIterationRecord& rec) {
+        if (on_iteration) on_iteration(continued(rec));
+      });
+  std::vector<OuterIterationRecord> history = first.history;
+  for (const OuterIterationRecord& rec : r.history) history.push_back(continued(rec));
+  r.history = std::move(history);
+  r.outer_iterations += first.outer_iterations;
+  r.inner_iterations += first.inner_iterations;
+  r.seconds += first.seconds;  // failed_evaluations: the problem's count covers both runs
+  return r;
 }
 
 struct DirtrelRun {
@@ -236,6 +262,12 @@ DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
 
 }  // namespace
 
+NlpSolver ResolveNlpSolver(const Problem& problem) {
+  if (problem.solver.nlp_solver != NlpSolver::kAuto) return problem.solver.nlp_solver;
+  return problem.method == Method::kDirtrel ? NlpSolver::kAugmentedLagrangian
+                                            : NlpSolver::kInteriorPoint;
+}
+
 AugmentedLagrangianOptions OuterLoopOptions(const Problem& problem) {
   AugmentedLagrangianOptions o;
   static_cast<OuterLoopSettings&>(o) = problem.solver;  // the file's settings, every one
@@ -283,7 +315,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
   const bool dirtrel = problem.method == Method::kDirtrel;
   DirtrelRun robust_run;
   if (!dirtrel) {
-    r = RunDirtran(problem, robot, &vars, al, on_iteration);
+    r = RunDirtran(problem, robot, &vars, al, on_iteration, &s.nlp_solver_stages);
     s.cost_nominal = r.objective;
     s.cost_total = r.objective;
   } else {
@@ -295,7 +327,8 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
         copy.phase = "dirtran:" + copy.phase;
         if (on_iteration) on_iteration(copy);
       };
-      const AugmentedLagrangianResult w = RunDirtran(problem, robot, &vars, al, tagged);
+      const AugmentedLagrangianResult w =
+          RunDirtran(problem, robot, &vars, al, tagged, &s.nlp_solver_stages);
       s.warm_start_outer_iterations = w.outer_iterations;
       s.warm_start_inner_iterations = w.inner_iterations;
       s.warm_start_seconds = Seconds(warm_start);
@@ -315,7 +348,7 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
 
   s.robot = robot->Name();
   s.method = ToString(problem.method);
-  s.nlp_solver = ToString(problem.solver.nlp_solver);
+  s.nlp_solver = ToString(ResolveNlpSolver(problem));
   s.integrator = ToString(problem.integrator);
   s.N = vars.N();
   s.nx = vars.nx();

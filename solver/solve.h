@@ -34,6 +34,11 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
 // The augmented-Lagrangian options a problem asks for.
 AugmentedLagrangianOptions OuterLoopOptions(const Problem& problem);
 
+// The NLP solver DIRTRAN runs with for `problem`: solver.nlp_solver, with kAuto resolved to
+// the interior point for DIRTRAN runs and to the augmented-Lagrangian loop for DIRTREL's warm
+// start (docs/design.md: interior-point, "Which NLP solver runs").
+NlpSolver ResolveNlpSolver(const Problem& problem);
+
 // Fills the TVLQR gains, the funnel (when D is given) and the costs of `s` from its nominal
 // trajectory. Used by Solve, and by tools that re-evaluate a solution.
 void EvaluateFeedbackAndFunnel(const Problem& problem, const RobotModel& robot,

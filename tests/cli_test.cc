@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -126,14 +127,40 @@ TEST(Cli, PendulumConvergesAndWritesItsOutputs) {
 TEST(Cli, NotConvergedStillWritesTheBestIterate) {
   const std::string out = TempDir("budget");
   const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
-                                "/data/problems/pendulum.yaml --max_iterations=2 --noplot "
-                                "--out=" + out);
+                                "/data/problems/pendulum.yaml --nlp_solver=augmented_lagrangian "
+                                "--max_iterations=2 --noplot --out=" + out);
   EXPECT_EQ(r.exit_code, 3) << r.output;
   const Solution s = ReadSolutionJson(out + "/solution.json");
   EXPECT_FALSE(s.converged);
   EXPECT_EQ(s.status, "max_iterations");
   EXPECT_EQ(s.outer_iterations, 2);
   EXPECT_GT(s.max_violation, 1e-6);
+  EXPECT_EQ(s.nlp_solver_stages, std::vector<std::string>{"augmented_lagrangian"});
+}
+
+// The default DIRTRAN solver, the interior point, out of iterations (3; the pendulum needs
+// about 34): the augmented-Lagrangian loop goes on from its best iterate, here with 2 outer
+// iterations, also too few. Both runs are in the counts and the history, in order.
+TEST(Cli, InteriorPointHandsOverToTheAugmentedLagrangianLoop) {
+  const std::string out = TempDir("hand_over");
+  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
+                                "/data/problems/pendulum.yaml --max_inner_iterations=3 "
+                                "--max_iterations=2 --noplot --out=" + out);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  const Solution s = ReadSolutionJson(out + "/solution.json");
+  EXPECT_FALSE(s.converged);
+  EXPECT_EQ(s.status, "max_iterations");
+  EXPECT_EQ(s.nlp_solver, "interior_point");
+  EXPECT_EQ(s.nlp_solver_stages,
+            (std::vector<std::string>{"interior_point", "augmented_lagrangian"}));
+  EXPECT_EQ(s.outer_iterations, 3 + 2);
+  ASSERT_EQ(s.history.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(s.history[size_t(i)].iteration, i + 1);
+    EXPECT_EQ(s.history[size_t(i)].phase == "interior_point", i < 3) << s.history[size_t(i)].phase;
+  }
+  EXPECT_NE(r.output.find("--max_inner_iterations, the interior point's"), std::string::npos)
+      << r.output;
 }
 
 // DIRTREL on the pendulum with one outer iteration and `flags`, into `out`: not converged.

@@ -105,7 +105,10 @@ TEST(EndToEnd, CartPoleDirtranConverges) {
 // falls on knot 25, and midpoint and RK4 integrate piecewise-constant inputs on a double
 // integrator exactly, so the discrete optimum has no discretisation error: T is 2 up to the
 // constraint tolerance (1e-6 on the bounds and defects moves T by O(1e-6)); we allow 1e-4,
-// and the same for the trajectory.
+// and the same for the trajectory, except the two inputs beside the switch: the interior
+// point stops with each bound's slack near mu / y (complementarity 1e-6), and the bound's
+// multiplier y, the switching function, falls to zero there, so they sit up to 1.3e-4 inside
+// the bound; we allow 1e-3.
 TEST(EndToEnd, DoubleIntegratorMinimumTimeMatchesTheContinuousOptimum) {
   for (Integrator integrator : {Integrator::kMidpoint, Integrator::kRk4}) {
     SCOPED_TRACE(ToString(integrator));
@@ -113,7 +116,9 @@ TEST(EndToEnd, DoubleIntegratorMinimumTimeMatchesTheContinuousOptimum) {
     ASSERT_TRUE(s.converged) << s.status;
     EXPECT_NEAR(s.h * (s.N - 1), 2.0, 1e-4);
     ASSERT_EQ(s.N, 51);
-    for (int i = 0; i < 50; ++i) EXPECT_NEAR(s.u(i, 0), i < 25 ? 1.0 : -1.0, 1e-4) << i;
+    for (int i = 0; i < 50; ++i) {
+      EXPECT_NEAR(s.u(i, 0), i < 25 ? 1.0 : -1.0, i == 24 || i == 25 ? 1e-3 : 1e-4) << i;
+    }
     EXPECT_NEAR(s.x(25, 0), 0.5, 1e-4);
     EXPECT_NEAR(s.x(25, 1), 1.0, 1e-4);
   }
@@ -151,6 +156,7 @@ TEST(EndToEnd, ObstacleIsAvoidedWithPenalties) {
 // penalty method (feasible only to the tolerance) does not promise.
 TEST(EndToEnd, ObstacleIsAvoidedStrictlyWithBarriers) {
   PreparedProblem p = PrepareProblemFile(ProblemPath("obstacle.yaml"));
+  p.problem.solver.nlp_solver = NlpSolver::kAugmentedLagrangian;  // the barrier phase is its
   p.problem.solver.inequality_method = InequalityMethod::kBarrier;
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
   ASSERT_TRUE(s.converged) << s.status;

@@ -73,8 +73,13 @@ TEST_P(InfeasibleProblem, EndsWithExitCode4AndNamesTheUnmetConstraints) {
       EXPECT_LE(s.unmet_constraints[k].second, s.unmet_constraints[k - 1].second);
     }
   }
-  // Detected early, not at the end of the 40-iteration budget.
-  EXPECT_LT(s.outer_iterations, 30);
+  // Detected early, not at the end of the augmented-Lagrangian loop's 40-iteration budget (the
+  // interior point's iterations before it hands over count apart).
+  int outer_loop_iterations = 0;
+  for (const OuterIterationRecord& rec : s.history) {
+    outer_loop_iterations += rec.phase.rfind("interior_point", 0) == 0 ? 0 : 1;
+  }
+  EXPECT_LT(outer_loop_iterations, 30);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -126,6 +126,7 @@ Solution MakeSolution() {
   s.formulation = "reduced";
   s.formulation_requested = "auto";
   s.nlp_solver = "interior_point";
+  s.nlp_solver_stages = {"interior_point", "augmented_lagrangian"};
   for (int i = 0; i < 2; ++i) {
     OuterIterationRecord r;
     r.iteration = i;
@@ -236,6 +237,7 @@ TEST_F(SolutionIoTest, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(r.formulation, s.formulation);
   EXPECT_EQ(r.formulation_requested, s.formulation_requested);
   EXPECT_EQ(r.nlp_solver, s.nlp_solver);
+  EXPECT_EQ(r.nlp_solver_stages, s.nlp_solver_stages);
   ASSERT_EQ(r.history.size(), s.history.size());
   for (size_t i = 0; i < s.history.size(); ++i) {
     SCOPED_TRACE("history[" + std::to_string(i) + "]");
@@ -317,6 +319,7 @@ TEST_F(SolutionIoTest, JsonHasExactlyTheContractKeys) {
                                           "inner_solver_stages",
                                           "formulation",
                                           "nlp_solver",
+                                          "nlp_solver_stages",
                                           "formulation_requested",
                                           "kkt",
                                           "failed_evaluations",

@@ -114,17 +114,19 @@ TEST(UrdfPluginTest, TheTwoLinkSwingProblemPrepares) {
   EXPECT_EQ(p.robot->DisturbanceNames()[0], "tip_force_x");
 }
 
-// DIRTRAN solves the shipped problem: the swing-up in T = 0.950 s (measured 0.950336 s with
-// midpoint, 0.946 s with rk4, so not an artefact of the integrator) at the torque limits. The
-// tolerance 0.01 s allows another build's rounding to stop elsewhere in the same basin; a
-// different local minimum (1.50 s from other time bounds) would fail it.
+// DIRTRAN solves the shipped problem: the swing-up in T = 0.9098 s at the torque limits
+// (the interior point, the default, and IPOPT on the same transcription both end at
+// 0.909772 s: docs/benchmarks.md's dirtrel_benchmark --mode=nlp; the augmented-Lagrangian loop
+// stops at 0.950 s). The tolerance 0.01 s allows another build's rounding to stop elsewhere in
+// the same basin; a different local minimum (0.950 s, or 1.50 s from other time bounds) would
+// fail it.
 TEST(UrdfPluginTest, DirtranSolvesTheTwoLinkSwing) {
   PreparedProblem p = PrepareProblem(
       LoadProblemFile(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/two_link_swing.yaml"),
       {kPluginDir});
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
   ASSERT_TRUE(s.converged) << s.status;
-  EXPECT_NEAR(s.h * (p.problem.knots - 1), 0.950, 0.01);
+  EXPECT_NEAR(s.h * (p.problem.knots - 1), 0.9098, 0.01);
   EXPECT_LT(s.max_defect, 1e-6);  // the solver's default tolerance on constraint violation
 }
 

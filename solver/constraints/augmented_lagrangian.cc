@@ -329,6 +329,11 @@ AugmentedLagrangianResult SolveAugmentedLagrangian(PenalizedProblem* pp,
   }
   if (!result.converged) Restore(problem, best);
   result.violation = pp->Violation();
+  if (result.status == OuterLoopStatus::kInfeasible &&
+      result.violation.max() <= options.tolerance) {
+    // The best iterate meets every constraint, so they can be met: the loop stalled instead.
+    result.status = OuterLoopStatus::kStalled;
+  }
   result.kkt = MeasureKktResidual(pp, result.violation);
   result.failed_evaluations = pp->failures().count();
   result.last_failed_evaluation = pp->failures().Last();

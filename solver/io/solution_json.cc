@@ -90,6 +90,7 @@ std::string SolutionToJson(const Solution& s) {
   w.Key("inner_solver_stages").Strings(s.inner_solver_stages);
   w.Key("formulation").String(s.formulation);
   w.Key("nlp_solver").String(s.nlp_solver);
+  w.Key("nlp_solver_stages").Strings(s.nlp_solver_stages);
   w.Key("formulation_requested").String(s.formulation_requested);
   w.Key("kkt").BeginObject(Layout::kInline);
   w.Key("stationarity").Number(s.kkt_stationarity);
@@ -414,6 +415,9 @@ Solution ParseSolutionJson(const std::string& text, const std::string& path) {
   if (document["inner_solver"].IsDefined()) s.inner_solver = in.String(at("inner_solver"));
   if (document["formulation"].IsDefined()) s.formulation = in.String(at("formulation"));
   if (document["nlp_solver"].IsDefined()) s.nlp_solver = in.String(at("nlp_solver"));
+  if (document["nlp_solver_stages"].IsDefined()) {
+    s.nlp_solver_stages = in.Strings(at("nlp_solver_stages"));
+  }
   if (document["formulation_requested"].IsDefined()) {
     s.formulation_requested = in.String(at("formulation_requested"));
   }

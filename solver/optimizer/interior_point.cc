@@ -151,6 +151,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   double best_violation = std::numeric_limits<double>::infinity();
   double best_objective = best_violation;
   int failed_searches = 0, restorations = 0;
+  double last_restored_violation = std::numeric_limits<double>::infinity();
 
   for (int iteration = 1;; ++iteration) {
     std::string worst;
@@ -345,6 +346,16 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       rec.stationarity = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0).stationarity;
       result.history.push_back(rec);
       if (on_iteration) on_iteration(rec);
+      // A restoration that leaves the violation well above zero, no lower than where it
+      // started or than where the last one ended, found a local minimum of the violation: no
+      // feasible point is near (the caller's augmented-Lagrangian loop can confirm it).
+      const bool no_progress =
+          rec.max_violation > 0.9 * violation || rec.max_violation > 0.9 * last_restored_violation;
+      last_restored_violation = rec.max_violation;
+      if (rec.max_violation > options.tolerance && no_progress) {
+        result.status = OuterLoopStatus::kStalled;
+        break;
+      }
       continue;
     }
     if (!accepted) {

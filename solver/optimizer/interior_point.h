@@ -25,7 +25,9 @@
 // the infeasibility theta = |c|_1 + |g - s|_1 and the barrier objective phi = f - mu sum log s
 // (Wachter & Biegler, section 2.3), with one second-order correction of a rejected full step.
 // When no point along the step is acceptable, a restoration phase reduces theta alone
-// (Levenberg-Marquardt on the penalised constraints) and the iteration goes on from there.
+// (Levenberg-Marquardt on the penalised constraints) and the iteration goes on from there; a
+// restoration that ends above the tolerance and no more than 10% below where it started, or
+// where the previous one ended, stops the method (status stalled: locally infeasible).
 // mu falls (to min(0.2 mu, mu^1.5)) each time the barrier problem's KKT error is below 10 mu.
 //
 // Converged: the constraint violation max(|c|_inf, max(0, -g)) at or below `tolerance` and the

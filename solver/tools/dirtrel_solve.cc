@@ -64,9 +64,11 @@ DEFINE_string(formulation, "",
               "solver.formulation, else auto.");
 DEFINE_string(nlp_solver, "",
               "DIRTRAN's NLP solver (DIRTRAN runs and DIRTREL's warm start): "
+              "interior_point (primal-dual, with the exact Hessian of the Lagrangian; when it "
+              "does not converge, the augmented-Lagrangian loop goes on from its best iterate), "
               "augmented_lagrangian (the outer loop around a least-squares inner solver) or "
-              "interior_point (primal-dual, with the exact Hessian of the Lagrangian). Default: "
-              "the problem file's solver.nlp_solver, else augmented_lagrangian.");
+              "auto (interior_point for DIRTRAN runs, augmented_lagrangian for DIRTREL's warm "
+              "start). Default: the problem file's solver.nlp_solver, else auto.");
 DEFINE_string(lifted_jacobians, "",
               "DIRTREL's lifted blocks: analytic (default; hand-derived matrix algebra on the "
               "Jet-derived linearisation) or autodiff (DynamicAutoDiffCostFunction throughout).");
@@ -222,10 +224,11 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                 "  keep the states away from that region with state_bounds.\n",
                 s.failed_evaluations, s.last_failed_evaluation.c_str());
   }
-  // The interior-point method counts its iterations against --max_inner_iterations.
-  const char* budget = problem.solver.nlp_solver == dirtrel::NlpSolver::kInteriorPoint &&
-                               problem.method == dirtrel::Method::kDirtran
-                           ? "--max_inner_iterations"
+  // A DIRTRAN run whose interior point did not converge went on with the augmented-Lagrangian
+  // loop (its budget: --max_iterations); the interior point's own is --max_inner_iterations.
+  const char* budget = problem.method == dirtrel::Method::kDirtran &&
+                               s.nlp_solver_stages.size() > 1
+                           ? "--max_iterations (or --max_inner_iterations, the interior point's)"
                            : "--max_iterations";
   if (s.max_violation > problem.solver.tolerance) {
     std::printf("  The constraints are still violated (max %.2e > tolerance %.2e): raise\n"

@@ -152,7 +152,9 @@ def solve_table(args):
             problem = os.path.join(ROOT, "data", "problems", name + ".yaml")
             for n in knots:
                 n_flag = "--knots=" + str(n)
-                a = solve(args.build, problem, os.path.join(tmp, "a"), ["--method=dirtran", n_flag])
+                # DIRTRAN with DIRTREL's warm-start solver, so that the column is its warm start.
+                a = solve(args.build, problem, os.path.join(tmp, "a"),
+                          ["--method=dirtran", "--nlp_solver=augmented_lagrangian", n_flag])
                 ta = a["solve_seconds"]
                 row = (f"| {name} | {n} | {ta:.3f}{mark(a)} | {a['outer_iterations']} | "
                        f"{a['inner_iterations']} | {per_iter(ta, a)} |")

@@ -84,7 +84,9 @@ def main():
             guess = os.path.join(d, "guess.json")
             swing_guess(guess, N, 5.0, *swing)
             flags = ["--initial_guess=" + guess]
-        a = solve(args.build, PROBLEM, os.path.join(d, "dirtran"), ["--method=dirtran"] + flags)
+        # DIRTRAN with DIRTREL's warm-start solver (docs/results.md measured it so).
+        a = solve(args.build, PROBLEM, os.path.join(d, "dirtran"),
+                  ["--method=dirtran", "--nlp_solver=augmented_lagrangian"] + flags)
         b = solve(args.build, PROBLEM, os.path.join(d, "dirtrel"),
                   ["--method=dirtrel", "--initial_guess=" + os.path.join(d, "dirtran",
                                                                          "solution.json")])

@@ -63,7 +63,9 @@ def main():
         problem = os.path.join(d, "cartpole.yaml")
         with open(problem, "w") as f:
             f.write(text)
-        a = solve(args.build, problem, os.path.join(d, "dirtran"), ["--method=dirtran"] + flags)
+        # DIRTRAN with DIRTREL's warm-start solver (docs/results.md measured it so).
+        a = solve(args.build, problem, os.path.join(d, "dirtran"),
+                  ["--method=dirtran", "--nlp_solver=augmented_lagrangian"] + flags)
         b = solve(args.build, problem, os.path.join(d, "dirtrel"), ["--method=dirtrel"] + flags)
         m = sweep_boundaries(args.build, problem,
                              [os.path.join(d, x, "solution.json") for x in ("dirtran", "dirtrel")],

@@ -11,18 +11,29 @@ namespace dirtrel {
 
 NlpBlocks::NlpBlocks(PenalizedProblem* problem) {
   ceres::Problem& p = problem->problem();
-  std::vector<double*> all;
-  p.GetParameterBlocks(&all);
+  // The free parameter blocks in the order the blocks first use them (costs, then
+  // constraints), then any other free one in Ceres' order: a column order that does not depend
+  // on where the blocks lie in memory (Ceres lists them by address), so that the factorisation,
+  // its rounding and the iterates are the same in every run.
   std::map<const double*, int> offset;  // free parameter block -> first column
-  for (double* block : all) {
-    if (p.IsParameterBlockConstant(block)) continue;
+  auto place = [&](double* block) {
+    if (offset.count(block) || p.IsParameterBlockConstant(block)) return;
     const int size = p.ParameterBlockSize(block);
     offset[block] = num_variables_;
     parameters_.push_back(block);
     sizes_.push_back(size);
     offsets_.push_back(num_variables_);
     num_variables_ += size;
+  };
+  for (int k = 0; k < problem->NumCostTerms(); ++k) {
+    for (double* block : problem->cost_raw(k).parameters) place(block);
   }
+  for (int k = 0; k < problem->NumConstraintBlocks(); ++k) {
+    for (double* block : problem->constraint_block(k).raw.parameters) place(block);
+  }
+  std::vector<double*> all;
+  p.GetParameterBlocks(&all);
+  for (double* block : all) place(block);
   auto add = [&](Kind kind, std::string label, const RawBlock& raw, int constraint, int* rows) {
     Block b;
     b.kind = kind;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """DIRTRAN's NLP solvers side by side in one run, as docs/benchmarks.md's "DIRTRAN at scale"
-table: the augmented-Lagrangian loop (the default), the interior-point method
-(--nlp_solver=interior_point) and, when dirtrel_benchmark was built with IPOPT (Debian's
+table: the augmented-Lagrangian loop (--nlp_solver=augmented_lagrangian, DIRTREL's warm start),
+the interior-point method (--nlp_solver=interior_point, the default for DIRTRAN runs) and, when dirtrel_benchmark was built with IPOPT (Debian's
 coinor-libipopt-dev installed before configuring), IPOPT on the same residual blocks. Each
 solves the pendulum's minimum-time swing-up and the cart-pole's swing-up at growing N, and the
 quadrotor through the forest at N = 61 and 121, from the problem file's linear initial guess.

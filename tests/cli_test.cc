@@ -122,34 +122,37 @@ TEST(Cli, PendulumConvergesAndWritesItsOutputs) {
   EXPECT_EQ(header, "t,theta,thetadot,torque");
 }
 
-// An iteration budget too small to converge: exit 3, and the best iterate is still written,
-// marked as not converged.
-TEST(Cli, NotConvergedStillWritesTheBestIterate) {
-  const std::string out = TempDir("budget");
-  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
-                                "/data/problems/pendulum.yaml --nlp_solver=augmented_lagrangian "
-                                "--max_iterations=2 --noplot --out=" + out);
-  EXPECT_EQ(r.exit_code, 3) << r.output;
+// The pendulum's DIRTRAN with `flags` (an iteration budget too small to converge), into a
+// fresh directory `name`: exit 3, and the best iterate is still written, marked as not
+// converged with status max_iterations. `run` gets the command's result.
+Solution PendulumOutOfIterations(const std::string& name, const std::string& flags,
+                                 RunResult* run) {
+  const std::string out = TempDir(name);
+  *run = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
+                   "/data/problems/pendulum.yaml " + flags + " --noplot --out=" + out);
+  EXPECT_EQ(run->exit_code, 3) << run->output;
   const Solution s = ReadSolutionJson(out + "/solution.json");
   EXPECT_FALSE(s.converged);
   EXPECT_EQ(s.status, "max_iterations");
+  return s;
+}
+
+TEST(Cli, NotConvergedStillWritesTheBestIterate) {
+  RunResult r;
+  const Solution s = PendulumOutOfIterations(
+      "budget", "--nlp_solver=augmented_lagrangian --max_iterations=2", &r);
   EXPECT_EQ(s.outer_iterations, 2);
   EXPECT_GT(s.max_violation, 1e-6);
   EXPECT_EQ(s.nlp_solver_stages, std::vector<std::string>{"augmented_lagrangian"});
 }
 
 // The default DIRTRAN solver, the interior point, out of iterations (3; the pendulum needs
-// about 34): the augmented-Lagrangian loop goes on from its best iterate, here with 2 outer
+// about 38): the augmented-Lagrangian loop goes on from its best iterate, here with 2 outer
 // iterations, also too few. Both runs are in the counts and the history, in order.
 TEST(Cli, InteriorPointHandsOverToTheAugmentedLagrangianLoop) {
-  const std::string out = TempDir("hand_over");
-  const RunResult r = RunSolver("--problem=" + std::string(DIRTREL_SOURCE_DIR) +
-                                "/data/problems/pendulum.yaml --max_inner_iterations=3 "
-                                "--max_iterations=2 --noplot --out=" + out);
-  EXPECT_EQ(r.exit_code, 3) << r.output;
-  const Solution s = ReadSolutionJson(out + "/solution.json");
-  EXPECT_FALSE(s.converged);
-  EXPECT_EQ(s.status, "max_iterations");
+  RunResult r;
+  const Solution s =
+      PendulumOutOfIterations("hand_over", "--max_inner_iterations=3 --max_iterations=2", &r);
   EXPECT_EQ(s.nlp_solver, "interior_point");
   EXPECT_EQ(s.nlp_solver_stages,
             (std::vector<std::string>{"interior_point", "augmented_lagrangian"}));

@@ -33,7 +33,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 // DIRTRAN on `vars` (in place), with the problem's NLP solver; `stages` gets the NLP solver
 // of each run in order. The interior-point method's iterations are bounded by
 // max_inner_iterations. When it ends without converging (and was not interrupted), the
-// augmented-Lagrangian loop goes on from its best iterate, with multipliers from zero: that
+// augmented-Lagrangian loop goes on from its last iterate, with multipliers from zero: that
 // loop's feasibility phase and infeasibility test (infeasibility_detector.h) then decide, and
 // its iterations and time add to the interior point's.
 AugmentedLagrangianResult RunDirtran(const Problem& problem, std::shared_ptr<RobotModel> robot,
@@ -50,6 +50,10 @@ AugmentedLagrangianResult RunDirtran(const Problem& problem, std::shared_ptr<Rob
   InteriorPointOptions ip;
   ip.tolerance = al.tolerance;
   ip.max_iterations = al.max_inner_iterations;
+  // The last iterate, not the best: out of iterations it is the nearest to an optimum, where
+  // the best one is often an early feasible iterate far from it; the augmented-Lagrangian
+  // loop keeps its own best.
+  ip.leave_best_iterate = false;
   stages->push_back(ToString(NlpSolver::kInteriorPoint));
   const AugmentedLagrangianResult first = SolveInteriorPoint(&penalized, ip, on_iteration);
   if (first.converged || first.status == OuterLoopStatus::kInterrupted) return first;

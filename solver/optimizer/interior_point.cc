@@ -403,7 +403,8 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
   }
 
-  if (!result.converged) {
+  if (!result.converged &&
+      (options.leave_best_iterate || result.status == OuterLoopStatus::kInterrupted)) {
     z = best_z;
     s = best_s;
     lambda = best_lambda;

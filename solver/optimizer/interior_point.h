@@ -55,10 +55,15 @@ struct InteriorPointOptions {
   // this many Levenberg-Marquardt iterations on the constraint violation alone.
   int max_restorations = 3;
   int restoration_iterations = 100;
+  // Without convergence: leave the best iterate (lowest violation, then objective) in the
+  // parameter blocks, or the last one (for a solver that goes on from there; an interrupted
+  // solve always leaves the best).
+  bool leave_best_iterate = true;
 };
 
 // On the problem's current parameter values (the start), in place. The best iterate (lowest
-// violation, then objective) is left in the parameter blocks if the solve does not converge.
+// violation, then objective) is left in the parameter blocks if the solve does not converge
+// (unless options.leave_best_iterate is false: then the last one).
 // result.outer_iterations counts interior-point iterations, result.inner_iterations the
 // factorisations (inertia corrections included); each iteration is reported through
 // `on_iteration` with phase "interior_point" and rho = mu.

@@ -147,7 +147,7 @@ TEST(Cli, NotConvergedStillWritesTheBestIterate) {
 }
 
 // The default DIRTRAN solver, the interior point, out of iterations (3; the pendulum needs
-// about 38): the augmented-Lagrangian loop goes on from its best iterate, here with 2 outer
+// about 38): the augmented-Lagrangian loop goes on from its last iterate, here with 2 outer
 // iterations, also too few. Both runs are in the counts and the history, in order.
 TEST(Cli, InteriorPointHandsOverToTheAugmentedLagrangianLoop) {
   RunResult r;

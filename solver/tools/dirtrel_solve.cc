@@ -65,7 +65,7 @@ DEFINE_string(formulation, "",
 DEFINE_string(nlp_solver, "",
               "DIRTRAN's NLP solver (DIRTRAN runs and DIRTREL's warm start): "
               "interior_point (primal-dual, with the exact Hessian of the Lagrangian; when it "
-              "does not converge, the augmented-Lagrangian loop goes on from its best iterate), "
+              "does not converge, the augmented-Lagrangian loop goes on from its last iterate), "
               "augmented_lagrangian (the outer loop around a least-squares inner solver) or "
               "auto (interior_point for DIRTRAN runs, augmented_lagrangian for DIRTREL's warm "
               "start). Default: the problem file's solver.nlp_solver, else auto.");

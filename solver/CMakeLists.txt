@@ -21,5 +21,8 @@ target_link_libraries(dirtrel_solver PRIVATE ${DIRTREL_CHOLMOD_LIBRARY})
 # A stalled solve checks the plugin's derivatives at its iterate (stall_derivative_check.h).
 target_link_libraries(dirtrel_solver PRIVATE dirtrel_plugin_check)
 dirtrel_set_warnings(dirtrel_solver)
+# The headers nearly every source includes, parsed once (compile time).
+target_precompile_headers(dirtrel_solver PRIVATE <Eigen/Dense> <Eigen/Sparse> <ceres/jet.h>
+                          <ceres/cost_function.h> <ceres/problem.h> <memory> <string> <vector>)
 
 add_subdirectory(tools)

@@ -22,11 +22,20 @@ target_compile_definitions(dirtrel_test_support INTERFACE
   DIRTREL_TEST_PLUGIN_DIR="${DIRTREL_TEST_PLUGIN_DIR}")
 
 file(GLOB DIRTREL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+set(DIRTREL_TEST_PCH "")  # the first test's precompiled headers, shared by the others
 foreach(src ${DIRTREL_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE dirtrel_solver dirtrel_test_support GTest::gtest_main)
   dirtrel_set_warnings(${name})
+  # The headers nearly every test includes, parsed once for all of them (compile time).
+  if(DIRTREL_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM ${DIRTREL_TEST_PCH})
+  else()
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Dense> <memory> <string>
+                              <vector>)
+    set(DIRTREL_TEST_PCH ${name})
+  endif()
   # Tests need the plugins (and the programs, for command-line tests) to be built.
   add_dependencies(${name} dirtrel_robot_pendulum dirtrel_robot_cartpole dirtrel_robot_linear
                            dirtrel_robot_quadrotor dirtrel_robot_urdf

@@ -30,6 +30,16 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// `rec` of a run that continues earlier ones, which took `outer_before` iterations and
+// `seconds_before`: numbered and timed on from them, its phase prefixed by `tag`.
+OuterIterationRecord Continued(OuterIterationRecord rec, int outer_before, double seconds_before,
+                               const std::string& tag = "") {
+  rec.phase = tag + rec.phase;
+  rec.iteration += outer_before;
+  rec.seconds += seconds_before;
+  return rec;
+}
+
 // DIRTRAN on `vars` (in place), with the problem's NLP solver; `stages` gets the NLP solver
 // of each run in order. The interior-point method's iterations are bounded by
 // max_inner_iterations. When it ends without converging (and was not interrupted), the
@@ -59,17 +69,14 @@ AugmentedLagrangianResult RunDirtran(const Problem& problem, std::shared_ptr<Rob
   if (first.converged || first.status == OuterLoopStatus::kInterrupted) return first;
   stages->push_back(ToString(NlpSolver::kAugmentedLagrangian));
   penalized.ResetMultipliers();
-  auto continued = [&first](OuterIterationRecord rec) {
-    rec.iteration += first.outer_iterations;
-    rec.seconds += first.seconds;
-    return rec;
-  };
   AugmentedLagrangianResult r =
       SolveAugmentedLagrangian(&penalized, al, [&](const OuterIterationRecord& rec) {
-        if (on_iteration) on_iteration(continued(rec));
+        if (on_iteration) on_iteration(Continued(rec, first.outer_iterations, first.seconds));
       });
   std::vector<OuterIterationRecord> history = first.history;
-  for (const OuterIterationRecord& rec : r.history) history.push_back(continued(rec));
+  for (const OuterIterationRecord& rec : r.history) {
+    history.push_back(Continued(rec, first.outer_iterations, first.seconds));
+  }
   r.history = std::move(history);
   r.outer_iterations += first.outer_iterations;
   r.inner_iterations += first.inner_iterations;
@@ -217,11 +224,9 @@ DirtrelRun RunLiftedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> 
   for (int stage = 1; stage <= kAutoInnerSolverStages; ++stage) {
     al.stall_outer_iterations = stage < kAutoInnerSolverStages ? kAutoStallOuterIterations : 0;
     const std::string tag = std::string(ToString(inner)) + ":";
-    auto continued = [&, outer_before = outer, seconds_before = seconds](OuterIterationRecord rec) {
-      rec.phase = tag + rec.phase;
-      rec.iteration += outer_before;
-      rec.seconds += seconds_before;
-      return rec;
+    auto continued = [&, outer_before = outer, seconds_before = seconds](
+                         const OuterIterationRecord& rec) {
+      return Continued(rec, outer_before, seconds_before, tag);
     };
     auto tagged = [&](const OuterIterationRecord& rec) {
       if (on_iteration) on_iteration(continued(rec));

@@ -152,6 +152,23 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   double best_objective = best_violation;
   int failed_searches = 0, restorations = 0;
   double last_restored_violation = std::numeric_limits<double>::infinity();
+  // One progress record at the current iterate (after nlp.Evaluate there), into the history
+  // and to on_iteration.
+  auto report = [&](int iteration, const std::string& phase, int trials, double step_norm) {
+    OuterIterationRecord rec;
+    rec.iteration = iteration;
+    rec.phase = phase;
+    rec.cost = nlp.Objective();
+    rec.max_violation = Violation(nlp, &rec.worst);
+    rec.rho = mu;
+    rec.inner_iterations = trials;
+    rec.step_norm = step_norm;
+    rec.seconds = elapsed();
+    rec.stationarity = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0).stationarity;
+    result.history.push_back(rec);
+    if (on_iteration) on_iteration(rec);
+    return rec;
+  };
 
   for (int iteration = 1;; ++iteration) {
     std::string worst;
@@ -335,17 +352,8 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       filter.clear();
       theta_max = -1.0;
       result.outer_iterations = iteration;
-      OuterIterationRecord rec;
-      rec.iteration = iteration;
-      rec.phase = "interior_point:restoration";
-      rec.cost = nlp.Objective();
-      rec.max_violation = Violation(nlp, &rec.worst);
-      rec.rho = mu;
-      rec.inner_iterations = trials;
-      rec.seconds = elapsed();
-      rec.stationarity = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0).stationarity;
-      result.history.push_back(rec);
-      if (on_iteration) on_iteration(rec);
+      const OuterIterationRecord rec =
+          report(iteration, "interior_point:restoration", trials, 0.0);
       // A restoration that leaves the violation well above zero, no lower than where it
       // started or than where the last one ended, found a local minimum of the violation: no
       // feasible point is near (the caller's augmented-Lagrangian loop can confirm it).
@@ -385,18 +393,8 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     result.outer_iterations = iteration;
 
-    OuterIterationRecord rec;
-    rec.iteration = iteration;
-    rec.phase = ToString(OuterPhase::kInteriorPoint);
-    rec.cost = nlp.Objective();
-    rec.max_violation = Violation(nlp, &rec.worst);
-    rec.rho = mu;
-    rec.inner_iterations = trials + 1;
-    rec.step_norm = alpha * (step_z.size() ? step_z.lpNorm<Eigen::Infinity>() : 0.0);
-    rec.seconds = elapsed();
-    rec.stationarity = Error(nlp, nlp.Gradient(), s, lambda, y, 0.0).stationarity;
-    result.history.push_back(rec);
-    if (on_iteration) on_iteration(rec);
+    report(iteration, ToString(OuterPhase::kInteriorPoint), trials + 1,
+           alpha * (step_z.size() ? step_z.lpNorm<Eigen::Infinity>() : 0.0));
     if (failed_searches >= 5) {
       result.status = OuterLoopStatus::kStalled;
       break;

@@ -77,7 +77,8 @@ struct TerminalCost {
   Eigen::VectorXd x_ref;  // empty: the goal (FillDefaults)
 };
 
-// Componentwise lower <= v <= upper; +-infinity where unbounded.
+// Componentwise lower <= v <= upper; +-infinity where unbounded. A side that the problem file
+// leaves out is empty until FillDefaults (problem_defaults.h) fills it with +-infinity.
 struct Bounds {
   Eigen::VectorXd lower, upper;
   bool any() const {

@@ -7,7 +7,8 @@
 //   running.u_ref                   empty -> zeros(nu)
 //   robust.E1                       empty -> zeros(nx, nx)   (robust.defined only)
 //   robust.Ql, Rl, QNl              empty -> lqr.Q, lqr.R, lqr.QN
-//   input_bounds, state_bounds      empty lower / upper -> -inf / +inf vectors
+//   input_bounds, state_bounds      empty lower / upper -> -inf / +inf vectors (a bound left
+//                                   out, or one side of it)
 //   obstacles[k] knot ranges        as written (-1 = N - 1) -> 0-based (ResolveKnotRanges),
 //   outputs.obstacles[k] ranges     likewise
 // (an output cost's empty ref means zeros; the transcription fills it, knowing the output's

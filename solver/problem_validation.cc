@@ -259,15 +259,17 @@ class ProblemChecker {
   void CheckBounds(const Bounds& bounds, const std::string& field, char which) const {
     const Space space = which == 'u' ? InputSpace() : StateSpace();
     if (bounds.lower.size() == 0 && bounds.upper.size() == 0) return;  // unbounded
+    // A side left empty is unbounded (FillDefaults makes it -inf / +inf).
     for (const auto& [v, name] : {std::make_pair(&bounds.lower, std::string("lower")),
                                   std::make_pair(&bounds.upper, std::string("upper"))}) {
-      if (v->size() != space.size) {
+      if (v->size() != 0 && v->size() != space.size) {
         Fail(field + "." + name, "has " + Entries(v->size()) + ", but " + Describe(space) +
                                      "; give one bound per entry (.inf or -.inf where unbounded)");
       }
     }
     for (int i = 0; i < space.size; ++i) {
-      const double lo = bounds.lower[i], hi = bounds.upper[i];
+      const double lo = bounds.lower.size() != 0 ? bounds.lower[i] : -kInfinity;
+      const double hi = bounds.upper.size() != 0 ? bounds.upper[i] : kInfinity;
       if (std::isnan(lo) || lo == kInfinity) {
         Fail(field + ".lower",
              EntryName(space, i) + " is " + Num(lo) + "; a lower bound must be a number or -.inf");

@@ -90,6 +90,22 @@ TEST(PathConstraints, AnInputBeyondItsBoundIsNamed) {
   EXPECT_EQ(r.worst_bound_where, "input 'f' at t = 1 s");
 }
 
+// A problem file's one-sided bound reaches CheckPath with the other side empty (dirtrel_simulate
+// reads the file without the robot, before FillDefaults): the empty side bounds nothing.
+TEST(PathConstraints, AnEmptySideOfABoundIsUnbounded) {
+  PathConstraints c;
+  c.state_bounds.upper = Eigen::Vector2d(INFINITY, 0.1);  // lower left out
+  c.knots = kKnots;
+  const PathReport r = CheckPath(c, BumpedRun(0.35), kStates, kInputs);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NEAR(r.worst_bound_excess, 0.25, 1e-15);  // 0.35 - 0.1, one subtraction
+  EXPECT_EQ(r.worst_bound_where, "state 'py' at t = 0.75 s");
+  // Far below any lower bound, but there is none.
+  const PathReport below = CheckPath(c, BumpedRun(-100.0), kStates, kInputs);
+  EXPECT_TRUE(below.ok) << below.reason;
+  EXPECT_EQ(below.worst_bound_excess, 0.0);
+}
+
 TEST(PathConstraints, NoConstraintsIsNothingToCheck) {
   PathConstraints c;
   c.knots = kKnots;

@@ -198,6 +198,30 @@ TEST(ProblemFileTest, FillDefaultsCopiesTheGoalAndTheLqrWeightsAfterOverrides) {
   EXPECT_EQ(dirtran.problem.robust.E1.size(), 0);
 }
 
+// A bound with one side left out: the parser leaves that side empty, validation reads it as
+// unbounded, and FillDefaults (the one place for this default) makes it -inf / +inf.
+TEST(ProblemFileTest, AOneSidedBoundIsFilledByFillDefaults) {
+  ProblemFile file =
+      ParseProblemYaml(Minimal("{lower: [-3], upper: [3]}", "{upper: [2.5]}"), "inline.yaml");
+  Problem& p = file.problem;
+  EXPECT_EQ(p.input_bounds.lower.size(), 0);
+  EXPECT_EQ(p.input_bounds.upper, Eigen::VectorXd::Constant(1, 2.5));
+  std::shared_ptr<RobotModel> robot = LoadPlugin("pendulum");
+  ApplyRobotParameters(p, robot.get(), &file.lines);
+  EXPECT_NO_THROW(ValidateProblem(p, *robot, &file.lines));
+  FillDefaults(*robot, &p);
+  EXPECT_EQ(p.input_bounds.lower, Eigen::VectorXd::Constant(1, -kInfinity));
+  EXPECT_EQ(p.input_bounds.upper, Eigen::VectorXd::Constant(1, 2.5));
+  EXPECT_NO_THROW(ValidateProblem(p, *robot, &file.lines));
+
+  // The side that is given is the one whose size is wrong, and the message says so.
+  const std::string message = InputErrorOf(
+      [&] { ParseAndValidatePendulum(Minimal("{lower: [-3], upper: [3]}", "{upper: [2.5, 1]}")); });
+  EXPECT_NE(message.find("field 'constraints.input_bounds.upper': has 2 entries, but nu = 1"),
+            std::string::npos)
+      << message;
+}
+
 TEST(ProblemFileTest, ObstacleExpandsMatrixParametersInRowMajorOrder) {
   const Problem p = LoadProblemFile(ShippedProblem("obstacle.yaml")).problem;
   ASSERT_EQ(p.parameters.size(), 4u + 16u + 8u + 8u);

@@ -406,11 +406,9 @@ void ParseBounds(Reader* reader, const YAML::Node& node, const std::string& path
   if (section.Has("upper")) {
     bounds->upper = reader->Vector(section.Get("upper"), section.Field("upper"));
   }
-  if (!section.Has("upper"))
-    bounds->upper = Eigen::VectorXd::Constant(bounds->lower.size(), kInfinity);
-  if (!section.Has("lower"))
-    bounds->lower = Eigen::VectorXd::Constant(bounds->upper.size(), -kInfinity);
-  if (bounds->lower.size() != bounds->upper.size()) {
+  // A side left out stays empty: FillDefaults (problem_defaults.h) makes it -inf / +inf.
+  if (section.Has("lower") && section.Has("upper") &&
+      bounds->lower.size() != bounds->upper.size()) {
     reader->FailField(node, path,
                       "lower has " + Entries(bounds->lower.size()) + " but upper has " +
                           Entries(bounds->upper.size()) +

@@ -18,13 +18,17 @@ std::string At(double t) {
   return text;
 }
 
-// The largest bound excess of `v` and its index (-1 if none is bounded).
+// The largest bound excess of `v` and its index (-1 if none is bounded). An empty side is
+// unbounded (a problem file's one-sided bound, before FillDefaults).
 double Excess(const Bounds& b, const Eigen::VectorXd& v, int* index) {
   double worst = 0.0;
   *index = -1;
-  for (int j = 0; j < b.lower.size() && j < v.size(); ++j) {
-    if (!std::isfinite(b.lower[j]) && !std::isfinite(b.upper[j])) continue;
-    const double e = std::max({b.lower[j] - v[j], v[j] - b.upper[j], 0.0});
+  const Eigen::Index n = std::max(b.lower.size(), b.upper.size());
+  for (int j = 0; j < n && j < v.size(); ++j) {
+    const double lower = j < b.lower.size() ? b.lower[j] : -kInfinity;
+    const double upper = j < b.upper.size() ? b.upper[j] : kInfinity;
+    if (!std::isfinite(lower) && !std::isfinite(upper)) continue;
+    const double e = std::max({lower - v[j], v[j] - upper, 0.0});
     if (*index < 0 || e > worst || std::isnan(e)) {
       worst = std::isnan(v[j]) ? std::numeric_limits<double>::infinity() : e;
       *index = j;

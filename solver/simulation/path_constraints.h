@@ -29,7 +29,7 @@
 namespace dirtrel {
 
 struct PathConstraints {
-  Bounds state_bounds, input_bounds;  // empty: none
+  Bounds state_bounds, input_bounds;  // empty: none; one side empty: unbounded there
   std::vector<CircleObstacle> obstacles;
   int knots = 0;                      // of the plan (resolves the obstacles' knot ranges)
   double tolerance = 1e-6;

@@ -1,7 +1,7 @@
 // The limits that every input is checked against before anything is built from it. Each one
 // keeps a value that the solver cannot use from reaching Ceres or the allocator, where it would
 // show up as a Ceres dump, a silently wrong answer or unbounded memory instead of a message
-// that names the field (README, "Input limits").
+// that names the field (docs/problem_files.md, "Input limits").
 //
 //   knots              2 <= N <= kMaxKnots
 //   dimensions         a robot's nx, nu, nw each at most kMaxDimension (robot_model.h's

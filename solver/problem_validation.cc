@@ -138,7 +138,8 @@ class ProblemChecker {
                (m.cols() == 1 ? "entry " + std::to_string(i)
                               : "entry (" + std::to_string(i) + "," + std::to_string(j) + ")") +
                    " is " + Num(m(i, j)) + "; entries are limited to magnitude " +
-                   std::string(kMaxMagnitudeText) + " (README, \"Input limits\"): rescale the units");
+                   std::string(kMaxMagnitudeText) +
+                   " (docs/problem_files.md, \"Input limits\"): rescale the units");
         }
       }
     }
@@ -210,7 +211,7 @@ class ProblemChecker {
         Fail(problem_.parameters.empty() ? "robot" : "parameters",
              "robot '" + robot_.Name() + "' has " + what + " = " + std::to_string(n) +
                  "; the solver takes " + std::to_string(least) + " to " +
-                 std::to_string(kMaxDimension) + " (README, \"Input limits\")");
+                 std::to_string(kMaxDimension) + " (docs/problem_files.md, \"Input limits\")");
       }
     }
   }
@@ -223,7 +224,8 @@ class ProblemChecker {
     }
     if (problem_.knots > kMaxKnots) {
       Fail("knots", "is " + std::to_string(problem_.knots) + ", more than the limit of " +
-                        std::to_string(kMaxKnots) + " knots (README, \"Input limits\")");
+                        std::to_string(kMaxKnots) +
+                        " knots (docs/problem_files.md, \"Input limits\")");
     }
     const TimeSpec& t = problem_.time;
     const bool written_fixed = lines_ != nullptr && lines_->count("time.fixed") > 0;
@@ -237,7 +239,8 @@ class ProblemChecker {
     }
     if (t.max_duration > kMaxMagnitude) {
       Fail(max_field, "is " + Num(t.max_duration) + " s, more than the limit of " +
-                          std::string(kMaxMagnitudeText) + " s (README, \"Input limits\")");
+                          std::string(kMaxMagnitudeText) +
+                          " s (docs/problem_files.md, \"Input limits\")");
     }
     if (!(t.min_duration > 0.0)) {
       Fail(min_field, "is " + Num(t.min_duration) +
@@ -280,9 +283,10 @@ class ProblemChecker {
       }
       for (const auto& [value, side] : {std::make_pair(lo, ".lower"), std::make_pair(hi, ".upper")}) {
         if (std::isfinite(value) && std::abs(value) > kMaxMagnitude) {
-          Fail(field + side, EntryName(space, i) + " is " + Num(value) +
-                                 "; a finite bound is limited to magnitude " + std::string(kMaxMagnitudeText) +
-                                 " (README, \"Input limits\"): write .inf or -.inf for no bound");
+          Fail(field + side,
+               EntryName(space, i) + " is " + Num(value) +
+                   "; a finite bound is limited to magnitude " + std::string(kMaxMagnitudeText) +
+                   " (docs/problem_files.md, \"Input limits\"): write .inf or -.inf for no bound");
         }
       }
       if (lo > hi) {
@@ -312,7 +316,7 @@ class ProblemChecker {
       }
       if (std::abs(o.cx) > kMaxMagnitude || std::abs(o.cy) > kMaxMagnitude) {
         Fail(field + ".center", "is limited to magnitude " + std::string(kMaxMagnitudeText) +
-                                    " per coordinate (README, \"Input limits\")");
+                                    " per coordinate (docs/problem_files.md, \"Input limits\")");
       }
       CheckRadius(field + ".radius", o.radius);
       CheckKnotRange(field + ".knots", o.first_knot, o.last_knot);
@@ -496,17 +500,18 @@ class ProblemChecker {
                                                           Eigen::EigenvaluesOnly);
     const double lo = solver.eigenvalues().minCoeff(), hi = solver.eigenvalues().maxCoeff();
     if (lo < kMinDisturbanceEigenvalue) {
-      Fail("robust.D", "has the eigenvalue " + Num(lo) + ", below the floor of " +
-                           Num(kMinDisturbanceEigenvalue) +
-                           " (README, \"Input limits\"): such a disturbance is numerically "
-                           "zero; drop the robust section (method: dirtran) or rescale the "
-                           "disturbance's units");
+      Fail("robust.D",
+           "has the eigenvalue " + Num(lo) + ", below the floor of " +
+               Num(kMinDisturbanceEigenvalue) +
+               " (docs/problem_files.md, \"Input limits\"): such a disturbance is numerically "
+               "zero; drop the robust section (method: dirtran) or rescale the "
+               "disturbance's units");
     }
     if (hi / lo > kMaxDisturbanceConditioning) {
-      Fail("robust.D", "has eigenvalues from " + Num(lo) + " to " + Num(hi) + ", a ratio of " +
-                           Num(hi / lo) + " above the limit of " +
-                           Num(kMaxDisturbanceConditioning) +
-                           " (README, \"Input limits\"); rescale the disturbance channels");
+      Fail("robust.D",
+           "has eigenvalues from " + Num(lo) + " to " + Num(hi) + ", a ratio of " + Num(hi / lo) +
+               " above the limit of " + Num(kMaxDisturbanceConditioning) +
+               " (docs/problem_files.md, \"Input limits\"); rescale the disturbance channels");
     }
   }
 

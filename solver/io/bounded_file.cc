@@ -58,9 +58,9 @@ std::string ReadBoundedFile(const std::string& path, std::uintmax_t max_bytes,
     throw InputError(path + ": is " + KindOf(info.st_mode) + ", not a " + what +
                      "; give a regular file");
   }
-  const std::string limit = "larger than the " + std::to_string(max_bytes) + " bytes a " + what +
-                            " may have (README, \"Input limits\"); check that this is the " +
-                            "right file";
+  const std::string limit =
+      "larger than the " + std::to_string(max_bytes) + " bytes a " + what +
+      " may have (docs/problem_files.md, \"Input limits\"); check that this is the right file";
   if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) {
     throw InputError(path + ": is " + std::to_string(info.st_size) + " bytes, " + limit);
   }

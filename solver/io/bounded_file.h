@@ -23,7 +23,8 @@ namespace dirtrel {
 // @throws InputError naming `path`, e.g. "x.yaml: is a directory, not a problem file; give a
 //         file", "/dev/zero: is a character device, not a problem file; give a regular file",
 //         "big.yaml: is 52428800 bytes, larger than the 1048576 bytes a problem file may have
-//         (README, Input limits); ...", or the operating system's reason (strerror).
+//         (docs/problem_files.md, "Input limits"); ...", or the operating system's reason
+//         (strerror).
 std::string ReadBoundedFile(const std::string& path, std::uintmax_t max_bytes,
                             const std::string& what);
 

@@ -148,12 +148,13 @@ class Reader {
   // `of` says what the entries are ("entries", "rows").
   void CheckDimension(const YAML::Node& list, const std::string& field, const char* of) const {
     if (list.size() > static_cast<size_t>(kMaxDimension)) {
-      FailField(list, field,
-                "has " + std::to_string(list.size()) + " " + of + ", more than the " +
-                    std::to_string(kMaxDimension) +
-                    " states, inputs or disturbances a robot may have (README, \"Input "
-                    "limits\"); give one per state, input or disturbance of the robot "
-                    "(dirtrel_solve --list_robots shows its dimensions)");
+      FailField(
+          list, field,
+          "has " + std::to_string(list.size()) + " " + of + ", more than the " +
+              std::to_string(kMaxDimension) +
+              " states, inputs or disturbances a robot may have (docs/problem_files.md, \"Input "
+              "limits\"); give one per state, input or disturbance of the robot "
+              "(dirtrel_solve --list_robots shows its dimensions)");
     }
   }
 
@@ -328,11 +329,12 @@ void ParseParameters(Reader* reader, const YAML::Node& node, Problem* problem) {
   const auto count = [&](const YAML::Node& at, const std::string& field, size_t n) {
     values += n;
     if (values > static_cast<size_t>(kMaxParameterValues)) {
-      reader->FailField(at, field,
-                        "brings the parameters to " + std::to_string(values) +
-                            " values, more than the " + std::to_string(kMaxParameterValues) +
-                            " a problem file may set (README, \"Input limits\"; a matrix "
-                            "counts its entries)");
+      reader->FailField(
+          at, field,
+          "brings the parameters to " + std::to_string(values) + " values, more than the " +
+              std::to_string(kMaxParameterValues) +
+              " a problem file may set (docs/problem_files.md, \"Input limits\"; a matrix "
+              "counts its entries)");
     }
   };
   for (const auto& entry : node) {
@@ -427,7 +429,7 @@ void ParseObstacles(Reader* reader, const YAML::Node& node, Problem* problem) {
     reader->FailField(node, path,
                       "has " + std::to_string(node.size()) + " obstacles, more than the " +
                           std::to_string(kMaxObstacles) +
-                          " a problem may have (README, \"Input limits\"; each is a "
+                          " a problem may have (docs/problem_files.md, \"Input limits\"; each is a "
                           "constraint at every knot); merge nearby circles into larger ones");
   }
   for (size_t k = 0; k < node.size(); ++k) {
@@ -825,7 +827,8 @@ ProblemFile LoadProblemFile(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path + ": is a directory, not a problem file; give a .yaml file");
   }
-  // A regular file of bounded size (no FIFO, device or /dev/zero; README, "Input limits").
+  // A regular file of bounded size (no FIFO, device or /dev/zero; docs/problem_files.md,
+  // "Input limits").
   return ParseProblemYaml(ReadBoundedFile(path, kMaxProblemFileBytes, "problem file"), path);
 }
 

@@ -222,7 +222,7 @@ class FieldReader {
     if (value < 0) Fail(f.name, "must be >= 0, found " + std::to_string(value));
     if (value > max) {
       Fail(f.name, std::to_string(value) + " is more than the " + std::to_string(max) + " " + of +
-                       " a solution may have (README, \"Input limits\")");
+                       " a solution may have (docs/problem_files.md, \"Input limits\")");
     }
     return value;
   }

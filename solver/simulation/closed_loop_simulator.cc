@@ -68,7 +68,7 @@ ClosedLoopSimulator::ClosedLoopSimulator(const Solution& plan, ClosedLoopOptions
                      " with N = " + std::to_string(N) + " knots and nx = " + std::to_string(nx) +
                      " makes a path of " + std::to_string(values) + " state entries, more than " +
                      std::to_string(kMaxSimulationValues) +
-                     " (README, \"Input limits\"); give fewer --substeps");
+                     " (docs/problem_files.md, \"Input limits\"); give fewer --substeps");
   }
   for (const Eigen::VectorXd* b : {&options_.u_lower, &options_.u_upper}) {
     if (b->size() != 0 && b->size() != nu) {

@@ -26,9 +26,10 @@ namespace {
 Eigen::VectorXd ParseVector(const std::string& text, const std::string& what) {
   const std::vector<std::string> items = SplitList(text);
   if (items.size() > static_cast<size_t>(kMaxDimension)) {
-    throw InputError(what + ": " + std::to_string(items.size()) + " numbers, more than the " +
-                     std::to_string(kMaxDimension) +
-                     " states or inputs a robot may have (README, \"Input limits\")");
+    throw InputError(
+        what + ": " + std::to_string(items.size()) + " numbers, more than the " +
+        std::to_string(kMaxDimension) +
+        " states or inputs a robot may have (docs/problem_files.md, \"Input limits\")");
   }
   Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
   for (size_t i = 0; i < items.size(); ++i) {
@@ -44,7 +45,7 @@ void CheckRange(const char* flag, long long value, long long lo, long long hi,
   if (value < lo || value > hi) {
     throw InputError(std::string("--") + flag + "=" + std::to_string(value) + ": give " +
                      std::to_string(lo) + " to " + std::to_string(hi) + " " + what +
-                     " (README, \"Input limits\")");
+                     " (docs/problem_files.md, \"Input limits\")");
   }
 }
 

@@ -213,7 +213,7 @@ int ListRobots() {
 }
 
 // What to try after a solve that ran out of outer iterations or stalled (docs/benchmarks.md,
-// "Speed").
+// "DIRTRAN against DIRTREL: the lifted formulation").
 void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solution& s,
                            const std::string& json) {
   std::printf("not converged: %s holds the best iterate (\"converged\": false).\n",

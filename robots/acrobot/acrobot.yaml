@@ -43,7 +43,7 @@ lqr:
   QN: {diag: [100, 100, 100, 100]}
 
 # A disturbance torque on the elbow, w' D^-1 w <= 1, i.e. |w| <= 0.2 N m. DIRTRAN reports the
-# l_W of its trajectory for this set; --method=dirtrel designs against it (converges too, in
-# 14 outer iterations, ~10 s here; with D = 0.25 it does not within 40).
+# l_W of its trajectory for this set; --method=dirtrel designs against it (docs/robot_plugins.md,
+# "Worked example: an acrobot, out of tree", has the run, and why D is not larger).
 robust:
   D: [[0.04]]

@@ -2,8 +2,9 @@
 // point: the solver's autodiff evaluates a residual block in passes of 16 derivative lanes
 // (solver/residuals/autodiff.h), and every pass asks the robot for the whole Jacobian at the
 // same points again (three passes for the iiwa's dynamics defect, each with the knot and, for
-// the midpoint rule, the midpoint). The URDF robot's Jacobian costs ~0.8 ms, so answering the
-// repeats from memory makes a defect about three times cheaper.
+// the midpoint rule, the midpoint). The URDF robot's Jacobian is the expensive part of a
+// defect, so the repeats are answered from memory and each point's Jacobian is computed once
+// (docs/results.md, "KUKA iiwa" has what that saves).
 //
 // A key is (version, z) compared exactly: `version` must change whenever anything the result
 // depends on changes (UrdfRobot draws a fresh one from a global counter at construction and in

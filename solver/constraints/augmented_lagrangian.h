@@ -8,8 +8,9 @@
 //      bound-constrained-Lagrangian updates in
 //      the LANCELOT style: after each inner solve, if the violation v <= eta the multipliers
 //      are updated and eta tightened (eta <- eta / rho^0.9); otherwise rho grows by rho_growth
-//      and eta is reset to 1 / rho^0.1 (the alternative, growing rho at every iteration while
-//      updating the multipliers, does not converge on the pendulum).
+//      and eta is reset to 1 / rho^0.1: the multipliers move only when a small violation shows
+//      that they are nearly right, and rho grows only when they are not (docs/design.md:
+//      constraints, on growing both at every iteration).
 //   3. barrier (inequality_method = barrier, once every inequality is strictly satisfied): the
 //      inequalities switch to log barriers with weight mu, shrunk by barrier_mu_factor each
 //      outer iteration down to barrier_mu_min; every later iterate stays strictly feasible.
@@ -43,9 +44,9 @@ namespace dirtrel {
 // threads, rho, inequality method, barrier mu) and the outer loop's own.
 struct AugmentedLagrangianOptions : OuterLoopSettings {
   // Inexact inner solves: while the violation is above 10 x tolerance, an inner solve stops
-  // after this many LM iterations (the multiplier and penalty updates make the progress then;
-  // minimising each subproblem to 1e-12 spent hundreds of slow Gauss-Newton steps per outer
-  // iteration on the cart-pole's DIRTREL). The last solves run to max_inner_iterations.
+  // after this many LM iterations. The multipliers are still wrong there, so the subproblem's
+  // exact minimiser is not the answer either; the multiplier and penalty updates make the
+  // progress. The last solves run to max_inner_iterations.
   int inexact_inner_iterations = 150;
   bool feasibility_phase = true;
   // Estimate the equality multipliers (PenalizedProblem::EstimateEqualityMultipliers) when

@@ -3,8 +3,9 @@
 //
 // ceres::Problem::GetParameterBlocks lists the blocks sorted by address. A solver that lays
 // out its matrix columns in that order gets an elimination order, and so the last bits of
-// every step, that follow the process's heap layout: the projected LM took 798 or 852 inner
-// iterations on the cart-pole at N = 51 depending on whether --out already existed.
+// every step, that follow the process's heap layout: the same run could take a different
+// path, and a different number of iterations, from one process to the next
+// (docs/benchmarks.md, "DIRTRAN against DIRTREL: the lifted formulation").
 #ifndef DIRTREL_SOLVER_CONSTRAINTS_PARAMETER_ORDER_H_
 #define DIRTREL_SOLVER_CONSTRAINTS_PARAMETER_ORDER_H_
 

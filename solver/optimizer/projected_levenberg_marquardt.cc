@@ -30,8 +30,8 @@ constexpr double kQuasiDefiniteDelta = 1e-10;
 constexpr int kRefinementSteps = 2;
 // More refinement steps, only while the model predicts no decrease for the step (impossible in
 // exact arithmetic: the step minimises the model). At rho >= 1e6 two steps can leave dy
-// dominated by rounding; on the cart-pole at N = 101 every step then predicted an increase and
-// the solve froze at a violation of 4.9e-6 (docs/benchmarks.md).
+// dominated by rounding; a step that then predicts an increase is rejected at every mu, and
+// the solve stops moving above the tolerance (docs/design.md: dirtrel).
 constexpr int kMaxExtraRefinementSteps = 20;
 // Re-solves per iteration that take newly crossed inequality rows into the model (step 4).
 constexpr int kMaxWorkingSetPasses = 10;

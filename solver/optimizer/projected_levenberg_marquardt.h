@@ -25,8 +25,8 @@
 //   4. with penalised inequalities r_i = sqrt(rho) max(0, a_i - g_i) (PHR), models them
 //      piecewise. Where such a row is inactive its Jacobian row is zero, so the Gauss-Newton
 //      model cannot see a step that activates it, and at large rho such steps are what LM
-//      rejects: on the pendulum at N = 101 the whole rise of F in every rejected step came
-//      from rows newly active (docs/benchmarks.md). So the residuals report the linear value
+//      rejects: the rise of F that the model did not predict comes from the rows newly active.
+//      So the residuals report the linear value
 //      l_i = sqrt(rho) (a_i - g_i) and its slope everywhere (PenaltyState::inactive_slopes),
 //      and r_i = max(0, l_i) is taken here. Each inactive row that the step crosses
 //      (l_i + dl_i dz > 0) joins a working set, and the step is solved again with those rows

@@ -4,12 +4,10 @@
 //   template <typename T> bool operator()(T const* const* parameters, T* residuals) const;
 // plus ParameterBlockSizes() and NumResiduals(). Dimensions are known only at run time, so
 // every block is dynamic; kAutodiffStride is the number of derivative lanes per pass (the
-// functor runs ceil(num_parameters / stride) times per Jacobian evaluation). It was chosen by
-// measurement (`dirtrel_benchmark --mode=stride`, docs/benchmarks.md): against stride 8,
-// stride 16 took 0.81x on the dynamics defect (10 parameters, one pass), 0.95x on the robust
-// state bounds (48) and 0.83-0.87x on the autodiffed lifted blocks (167-173); stride 4 was
-// faster still on the large blocks (0.71-0.75x) but slower on the small ones (1.06-1.11x),
-// which are the ones every solve evaluates, and stride 32 was slower everywhere.
+// functor runs ceil(num_parameters / stride) times per Jacobian evaluation). Small strides
+// waste passes on large blocks, large ones waste lanes on small blocks; the stride is the
+// one that is fastest on the small blocks that every solve evaluates (the dynamics defects,
+// the bounds), chosen by `dirtrel_benchmark --mode=stride` (docs/benchmarks.md has the table).
 #ifndef DIRTREL_SOLVER_RESIDUALS_AUTODIFF_H_
 #define DIRTREL_SOLVER_RESIDUALS_AUTODIFF_H_
 

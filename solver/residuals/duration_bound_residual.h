@@ -6,8 +6,7 @@
 // in the duration's units: written on h, its residual (and so its PHR penalty) is N - 1 times
 // smaller, (N - 1)^2 times weaker, than that of the minimum-time cost it bounds. With no
 // finite input bound, nothing else stops the cost from pulling h far below h_min at the first
-// penalty (the pendulum: T = 0.27 s for T_min = 1 s, |u| = 380), where the inner solves then
-// crawl with rho.
+// penalty, where the inner solves then crawl with rho.
 #ifndef DIRTREL_SOLVER_RESIDUALS_DURATION_BOUND_RESIDUAL_H_
 #define DIRTREL_SOLVER_RESIDUALS_DURATION_BOUND_RESIDUAL_H_
 

@@ -235,8 +235,9 @@ void PrintNotConvergedHint(const dirtrel::Problem& problem, const dirtrel::Solut
                 "  %s, or start from a better --initial_guess.\n",
                 s.max_violation, problem.solver.tolerance, budget);
   } else if (problem.method == dirtrel::Method::kDirtrel) {
-    // The projected LM alone converged every case of docs/benchmarks.md's lifted benchmark;
-    // auto and ceres did not.
+    // The projected LM holds the lifted defects exactly instead of penalising them, which
+    // removes one cause of a feasible DIRTREL stall, the crawl of the penalised defects
+    // (projected_levenberg_marquardt.h; docs/benchmarks.md compares the inner solvers).
     const bool projected =
         problem.solver.dirtrel_inner_solver == dirtrel::InnerSolver::kProjected;
     std::printf(

@@ -5,14 +5,15 @@
 // against autodiff, the prefilled cache path, and wrong Jacobians caught.
 #include "solver/residuals/funnel_cost_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -115,20 +116,18 @@ TEST(FunnelCostTest, PrefilledCacheGivesTheSameNumbers) {
   EXPECT_LE(agree.max_error, 1e-14) << agree.worst;
 }
 
-TEST(FunnelCostTest, WrongJacobianIsCaught) {
-  const BlockData s = Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 37);
-  // 1e-3 in d r_(input row) / d u (autodiff) and in d r / d P_11 (analytic): both enter only
-  // through K, the part most easily got wrong.
-  const int input_row = 2 * s.columns;  // first residual of R^l^1/2 K S
-  testing::WrongJacobian wrong_ad(Autodiff(s), 1, input_row, 0, 1e-3);
-  const auto a = testing::CheckJacobians(wrong_ad, s.params);
-  EXPECT_TRUE(a.evaluated);
-  EXPECT_FALSE(a.ok()) << "a 1e-3 error in d r / d u went unnoticed";
-  testing::WrongJacobian wrong_an(Analytic(s), 3, input_row + 1, 2, 1e-3);
-  const auto b = testing::CheckJacobians(wrong_an, s.params);
-  EXPECT_TRUE(b.evaluated);
-  EXPECT_FALSE(b.ok()) << "a 1e-3 error in d r / d P_11 went unnoticed";
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), both variants, at the point
+// of JacobiansMatchCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  const auto s = std::make_shared<const BlockData>(
+      Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 37));
+  return {{"Autodiff", [s] { return Autodiff(*s); }, s->params},
+          {"Analytic", [s] { return Analytic(*s); }, s->params}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(FunnelCost, WrongJacobianTest, ::testing::ValuesIn(WrongJacobianCases()),
+                         testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -4,14 +4,15 @@
 // pendulum, analytic against autodiff, the prefilled cache path, and wrong Jacobians caught.
 #include "solver/residuals/funnel_defect_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -129,18 +130,18 @@ TEST(FunnelDefectTest, PrefilledCacheGivesTheSameNumbers) {
   EXPECT_LE(agree.max_error, 1e-14) << agree.worst;
 }
 
-TEST(FunnelDefectTest, WrongJacobianIsCaught) {
-  const BlockData s = Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 17);
-  // 1e-3 in d c_3 / d h (autodiff) and in d c_0 / d S_i entry 2 (analytic).
-  testing::WrongJacobian wrong_ad(Autodiff(s), 2, 3, 0, 1e-3);
-  const auto a = testing::CheckJacobians(wrong_ad, s.params);
-  EXPECT_TRUE(a.evaluated);
-  EXPECT_FALSE(a.ok()) << "a 1e-3 error in d c_3 / d h went unnoticed";
-  testing::WrongJacobian wrong_an(Analytic(s), 4, 0, 2, 1e-3);
-  const auto b = testing::CheckJacobians(wrong_an, s.params);
-  EXPECT_TRUE(b.evaluated);
-  EXPECT_FALSE(b.ok()) << "a 1e-3 error in d c_0 / d S_i went unnoticed";
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), both variants, at the point
+// of JacobiansMatchCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  const auto s = std::make_shared<const BlockData>(
+      Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 17));
+  return {{"Autodiff", [s] { return Autodiff(*s); }, s->params},
+          {"Analytic", [s] { return Analytic(*s); }, s->params}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(FunnelDefect, WrongJacobianTest, ::testing::ValuesIn(WrongJacobianCases()),
+                         testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

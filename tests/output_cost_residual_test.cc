@@ -11,6 +11,7 @@
 #include "solver/linalg/symmetric_sqrt.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/probe_outputs.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -61,13 +62,16 @@ TEST(OutputCostResidualTest, JacobianMatchesCentralDifferences) {
   }
 }
 
-TEST(OutputCostResidualTest, WrongJacobianIsCaught) {
-  // 1e-3 in d r_2 / d x_1.
-  testing::WrongJacobian wrong(Cost(true), 0, 2, 1, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, Params(true));
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r_2 / d x_1 went unnoticed";
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), with and without the time
+// weight, at the points of JacobianMatchesCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  return {{"TimeWeighted", [] { return Cost(true); }, Params(true)},
+          {"NotTimeWeighted", [] { return Cost(false); }, Params(false)}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(OutputCost, WrongJacobianTest, ::testing::ValuesIn(WrongJacobianCases()),
+                         testing::CaseName);
 
 TEST(OutputCostResidualTest, ANonPositiveTimeStepIsRefused) {
   std::vector<double> r;

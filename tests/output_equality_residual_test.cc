@@ -10,6 +10,7 @@
 
 #include "tests/support/jacobian_check.h"
 #include "tests/support/probe_outputs.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -45,12 +46,15 @@ TEST(OutputEqualityResidualTest, JacobianIsTheOutputJacobian) {
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
 }
 
-TEST(OutputEqualityResidualTest, WrongJacobianIsCaught) {
-  testing::WrongJacobian wrong(Cost({0, 0, 0}), 0, 1, 3, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, kParams);
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d c_1 / d x_3 went unnoticed";
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), at the point of
+// JacobianIsTheOutputJacobian.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  return {{"Probe", [] { return Cost({1, 2, 3}); }, kParams}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(OutputEquality, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -10,6 +10,7 @@
 
 #include "tests/support/jacobian_check.h"
 #include "tests/support/probe_outputs.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -98,15 +99,22 @@ TEST(OutputObstacleResidualTest, JacobianIsTheChainRule) {
   }
 }
 
-TEST(OutputObstacleResidualTest, WrongJacobianIsCaught) {
-  for (const OutputObstacle& o : {Sphere(), Box(), HalfSpace()}) {
-    testing::WrongJacobian wrong(OutputObstacleResidual::Create(testing::ProbeFunction(), o), 0, 0,
-                                 2, 1e-3);
-    const auto check = testing::CheckJacobians(wrong, kParams);
-    EXPECT_TRUE(check.evaluated);
-    EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g / d x_2 went unnoticed";
-  }
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), every shape, at the point of
+// the Jacobian tests above.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  return {
+      {"Sphere", [] { return OutputObstacleResidual::Create(testing::ProbeFunction(), Sphere()); },
+       kParams},
+      {"Box", [] { return OutputObstacleResidual::Create(testing::ProbeFunction(), Box()); },
+       kParams},
+      {"HalfSpace",
+       [] { return OutputObstacleResidual::Create(testing::ProbeFunction(), HalfSpace()); },
+       kParams}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(OutputObstacle, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -5,14 +5,15 @@
 // autodiff, the prefilled cache path against the on-the-spot one, and wrong Jacobians caught.
 #include "solver/residuals/riccati_defect_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -117,20 +118,20 @@ TEST(RiccatiDefectTest, PrefilledCacheGivesTheSameNumbers) {
   EXPECT_LE(agree.max_error, 1e-14) << agree.worst;
 }
 
-TEST(RiccatiDefectTest, WrongJacobianIsCaught) {
-  const LiftedCase c = testing::PendulumLiftedCase(Integrator::kMidpoint, 3);
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), both variants, at the point
+// of JacobiansMatchCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  const auto c =
+      std::make_shared<const LiftedCase>(testing::PendulumLiftedCase(Integrator::kMidpoint, 3));
   std::mt19937 rng(5);
-  const auto p = Params(c, testing::RandomSpd(2, &rng));
-  // 1e-3 in d c_1 / d theta (autodiff) and in d c_2 / d P_01 (analytic).
-  testing::WrongJacobian wrong_ad(Autodiff(c), 0, 1, 0, 1e-3);
-  const auto a = testing::CheckJacobians(wrong_ad, p);
-  EXPECT_TRUE(a.evaluated);
-  EXPECT_FALSE(a.ok()) << "a 1e-3 error in d c_1 / d x_0 went unnoticed";
-  testing::WrongJacobian wrong_an(Analytic(c), 3, 2, 1, 1e-3);
-  const auto b = testing::CheckJacobians(wrong_an, p);
-  EXPECT_TRUE(b.evaluated);
-  EXPECT_FALSE(b.ok()) << "a 1e-3 error in d c_2 / d P_01 went unnoticed";
+  const auto p = Params(*c, testing::RandomSpd(2, &rng));
+  return {{"Autodiff", [c] { return Autodiff(*c); }, p},
+          {"Analytic", [c] { return Analytic(*c); }, p}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(RiccatiDefect, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

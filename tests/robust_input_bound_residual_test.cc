@@ -8,14 +8,15 @@
 // zero width (S = 0: knot 0 with E_1 = 0), and wrong Jacobians caught.
 #include "solver/residuals/robust_input_bound_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -194,20 +195,23 @@ TEST(RobustInputBoundTest, PrefilledCacheGivesTheSameNumbers) {
   }
 }
 
-TEST(RobustInputBoundTest, WrongJacobianIsCaught) {
-  const BlockData s = Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 67);
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), both variants and both rules,
+// at the point of JacobiansMatchCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
+  const auto s = std::make_shared<const BlockData>(
+      Make(testing::PendulumLiftedCase(Integrator::kMidpoint, 3), 67));
+  std::vector<testing::ResidualCase> cases;
   for (RobustRule rule : {RobustRule::kPaper, RobustRule::kSupport}) {
-    // 1e-3 in d g_0 / d theta (autodiff) and in d g_1 / d S entry 1 (analytic).
-    testing::WrongJacobian wrong_ad(Autodiff(s, rule), 0, 0, 0, 1e-3);
-    const auto a = testing::CheckJacobians(wrong_ad, s.params);
-    EXPECT_TRUE(a.evaluated);
-    EXPECT_FALSE(a.ok()) << "a 1e-3 error in d g_0 / d x_0 went unnoticed";
-    testing::WrongJacobian wrong_an(Analytic(s, rule), 4, 1, 1, 1e-3);
-    const auto b = testing::CheckJacobians(wrong_an, s.params);
-    EXPECT_TRUE(b.evaluated);
-    EXPECT_FALSE(b.ok()) << "a 1e-3 error in d g_1 / d S went unnoticed";
+    const std::string name = rule == RobustRule::kPaper ? "Paper" : "Support";
+    cases.push_back({"Autodiff" + name, [s, rule] { return Autodiff(*s, rule); }, s->params});
+    cases.push_back({"Analytic" + name, [s, rule] { return Analytic(*s, rule); }, s->params});
   }
+  return cases;
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(RobustInputBound, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

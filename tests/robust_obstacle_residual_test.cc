@@ -6,16 +6,16 @@
 // central differences (also at S = 0), and a wrong Jacobian caught.
 #include "solver/residuals/robust_obstacle_residual.h"
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/SVD>
-
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -163,16 +163,21 @@ TEST(RobustObstacleTest, ZeroWidthFunnelGivesTheNominalConstraint) {
   }
 }
 
-TEST(RobustObstacleTest, WrongJacobianIsCaught) {
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), both rules, at the point of
+// JacobianMatchesCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
   const BlockData s = Make(3, 95);
+  std::vector<testing::ResidualCase> cases;
   for (RobustRule rule : {RobustRule::kPaper, RobustRule::kSupport}) {
-    // 1e-3 in d g_0 / d py.
-    testing::WrongJacobian wrong(Cost(s, rule), 0, 0, 1, 1e-3);
-    const auto check = testing::CheckJacobians(wrong, s.params());
-    EXPECT_TRUE(check.evaluated);
-    EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g_0 / d x_1 went unnoticed";
+    cases.push_back({rule == RobustRule::kPaper ? "Paper" : "Support",
+                     [s, rule] { return Cost(s, rule); }, s.params()});
   }
+  return cases;
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(RobustObstacle, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -18,6 +18,7 @@
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
 #include "tests/support/probe_outputs.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -160,16 +161,25 @@ INSTANTIATE_TEST_SUITE_P(RulesShapesFunnels, RobustOutputObstacleJacobianTest,
                                                               RobustRule::kSupport),
                                             ::testing::Range(0, 3), ::testing::Range(0, 3)));
 
-TEST(RobustOutputObstacleTest, WrongJacobianIsCaught) {
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), every shape and both rules, at
+// the points of JacobianMatchesCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
   const Eigen::MatrixXd S = Funnel(3, 95, 0.05);
-  for (RobustRule rule : {RobustRule::kPaper, RobustRule::kSupport}) {
-    // 1e-3 in d g_0 / d (S_i)_{0,1}, the funnel block.
-    testing::WrongJacobian wrong(Cost(0, rule, 3), 1, 0, 1, 1e-3);
-    const auto check = testing::CheckJacobians(wrong, Params(S));
-    EXPECT_TRUE(check.evaluated);
-    EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g_0 / d S went unnoticed";
+  const char* const shapes[] = {"Sphere", "Box", "HalfSpace"};
+  std::vector<testing::ResidualCase> cases;
+  for (int shape = 0; shape < 3; ++shape) {
+    for (RobustRule rule : {RobustRule::kPaper, RobustRule::kSupport}) {
+      cases.push_back(
+          {std::string(shapes[shape]) + (rule == RobustRule::kPaper ? "Paper" : "Support"),
+           [shape, rule] { return Cost(shape, rule, 3); }, Params(S)});
+    }
   }
+  return cases;
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(RobustOutputObstacle, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -7,14 +7,15 @@
 // a wrong Jacobian caught.
 #include "solver/residuals/robust_state_bound_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -144,16 +145,21 @@ INSTANTIATE_TEST_SUITE_P(RulesAndShapes, RobustStateBoundJacobianTest,
                                                               RobustRule::kSupport),
                                             ::testing::Range(0, 4)));
 
-TEST(RobustStateBoundTest, WrongJacobianIsCaught) {
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), both rules, at the point of
+// JacobianMatchesCentralDifferences.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
   const BlockData s = Make(3, 4, 83);
+  std::vector<testing::ResidualCase> cases;
   for (RobustRule rule : {RobustRule::kPaper, RobustRule::kSupport}) {
-    // 1e-3 in d g_0 / d S entry 2.
-    testing::WrongJacobian wrong(Cost(s, rule), 1, 0, 2, 1e-3);
-    const auto check = testing::CheckJacobians(wrong, s.params());
-    EXPECT_TRUE(check.evaluated);
-    EXPECT_FALSE(check.ok()) << "a 1e-3 error in d g_0 / d S went unnoticed";
+    cases.push_back({rule == RobustRule::kPaper ? "Paper" : "Support",
+                     [s, rule] { return Cost(s, rule); }, s.params()});
   }
+  return cases;
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(RobustStateBound, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -4,14 +4,15 @@
 // caught.
 #include "solver/residuals/terminal_funnel_cost_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 #include "tests/support/lifted_fixture.h"
+#include "tests/support/wrong_jacobian_test.h"
 
 namespace dirtrel {
 namespace {
@@ -80,13 +81,16 @@ TEST(TerminalFunnelCostTest, JacobianMatchesCentralDifferencesAndClosedForm) {
   }
 }
 
-TEST(TerminalFunnelCostTest, WrongJacobianIsCaught) {
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h), at the point of
+// JacobianMatchesCentralDifferencesAndClosedForm.
+std::vector<testing::ResidualCase> WrongJacobianCases() {
   const BlockData s = Make(53);
-  testing::WrongJacobian wrong(Cost(s), 0, 5, 3, 1e-3);
-  const auto check = testing::CheckJacobians(wrong, {testing::RowMajor(s.S)});
-  EXPECT_TRUE(check.evaluated);
-  EXPECT_FALSE(check.ok()) << "a 1e-3 error in d r_5 / d S entry 3 went unnoticed";
+  return {{"Autodiff", [s] { return Cost(s); }, {testing::RowMajor(s.S)}}};
 }
+
+using testing::WrongJacobianTest;
+INSTANTIATE_TEST_SUITE_P(TerminalFunnelCost, WrongJacobianTest,
+                         ::testing::ValuesIn(WrongJacobianCases()), testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

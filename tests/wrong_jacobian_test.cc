@@ -1,24 +1,19 @@
-// The Jacobian check (tests/support/jacobian_check.h) catches a wrong Jacobian in every
-// residual block that is built from plain values, whichever entry is wrong: each case below
-// corrupts every entry of every parameter block in turn, by 1e-3 max(1, |J_ij|) (a relative
-// error of 1e-3, far above the check's 1e-6 and far below a typical typo), and the check must
-// flag each one. Structurally zero entries (off-diagonal weights, inactive rows, a zero cost
-// scale) are included: a spurious entry there is caught too. A residual added to this list is
-// tested for free.
-//
-// The lifted DIRTREL blocks (Riccati and funnel defects, funnel costs, robust constraints)
-// need a linearisation cache and each has an analytic and an autodiff variant; their
-// wrong-Jacobian tests stay in their own files next to those fixtures.
+// The wrong-Jacobian test (tests/support/wrong_jacobian_test.h) over the residual blocks that
+// are built from plain values: the residuals/ functors and the penalty decorators. Each lifted
+// DIRTREL block (Riccati and funnel defects, funnel costs, robust constraints) and each output
+// block needs the fixture of its own test file (a linearisation cache, a probe robot), and runs
+// the same test from there.
+#include "tests/support/wrong_jacobian_test.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
-#include <ostream>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "dirtrel/constant.h"
 #include "plugins/loader.h"
@@ -44,13 +39,9 @@ namespace dirtrel {
 namespace {
 
 using Params = std::vector<std::vector<double>>;
+using testing::ResidualCase;
+using testing::WrongJacobianTest;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct ResidualCase {
-  std::string name;
-  std::function<std::unique_ptr<ceres::CostFunction>()> make;
-  Params params;  // a point away from every kink (max, bound switch, barrier edge)
-};
 
 using testing_support::CoupledConstraint;
 
@@ -178,42 +169,8 @@ std::vector<ResidualCase> Cases() {
   return cases;
 }
 
-void PrintTo(const ResidualCase& c, std::ostream* os) { *os << c.name; }
-
-class WrongJacobianTest : public ::testing::TestWithParam<ResidualCase> {};
-
-TEST_P(WrongJacobianTest, EveryWrongEntryIsCaught) {
-  const ResidualCase& c = GetParam();
-  const std::unique_ptr<ceres::CostFunction> right = c.make();
-  // The unmodified block passes, so a flagged entry below is the corruption's doing.
-  const testing::JacobianCheck baseline = testing::CheckJacobians(*right, c.params);
-  ASSERT_TRUE(baseline.ok()) << baseline.worst;
-  std::vector<double> r;
-  std::vector<std::vector<double>> jac;
-  ASSERT_TRUE(testing::EvaluateResiduals(*right, c.params, &r, &jac));
-  int entries = 0;
-  for (size_t b = 0; b < c.params.size(); ++b) {
-    const int cols = static_cast<int>(c.params[b].size());
-    for (int i = 0; i < right->num_residuals(); ++i) {
-      for (int j = 0; j < cols; ++j) {
-        const double entry = jac[b][static_cast<size_t>(i) * cols + j];
-        const testing::WrongJacobian wrong(c.make(), static_cast<int>(b), i, j,
-                                           1e-3 * std::max(1.0, std::abs(entry)));
-        const testing::JacobianCheck check = testing::CheckJacobians(wrong, c.params);
-        EXPECT_TRUE(check.evaluated);
-        EXPECT_FALSE(check.ok()) << "a wrong d r_" << i << " / d p" << b << "_" << j
-                                 << " went unnoticed";
-        ++entries;
-      }
-    }
-  }
-  EXPECT_GT(entries, 0);
-}
-
 INSTANTIATE_TEST_SUITE_P(Residuals, WrongJacobianTest, ::testing::ValuesIn(Cases()),
-                         [](const ::testing::TestParamInfo<ResidualCase>& info) {
-                           return info.param.name;
-                         });
+                         testing::CaseName);
 
 }  // namespace
 }  // namespace dirtrel

@@ -70,6 +70,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The command line, read from the flags once, in main().
+struct BenchmarkOptions {
+  std::string mode, problem, linear_solver, cases;
+  int knots = 0;  // 0: the problem's N
+  bool knots_given = false;
+  int iterations = 0, nlp_max_iterations = 0, factor_repeats = 0, dense_size = 0, repeats = 0;
+};
+
 double MicrosPerEvaluate(const ceres::CostFunction& f, std::vector<std::vector<double>> params,
                          int repeats) {
   std::vector<const double*> p;
@@ -88,16 +96,17 @@ double MicrosPerEvaluate(const ceres::CostFunction& f, std::vector<std::vector<d
 }
 
 template <class Functor>
-void StrideRow(const char* name, const Functor& f, const std::vector<std::vector<double>>& p) {
+void StrideRow(const char* name, const Functor& f, const std::vector<std::vector<double>>& p,
+               int repeats) {
   const int n = [&] {
     int s = 0;
     for (auto& b : p) s += int(b.size());
     return s;
   }();
-  const double t4 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<4>(f), p, FLAGS_repeats);
-  const double t8 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<8>(f), p, FLAGS_repeats);
-  const double t16 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<16>(f), p, FLAGS_repeats);
-  const double t32 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<32>(f), p, FLAGS_repeats);
+  const double t4 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<4>(f), p, repeats);
+  const double t8 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<8>(f), p, repeats);
+  const double t16 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<16>(f), p, repeats);
+  const double t32 = MicrosPerEvaluate(*MakeAutoDiffCostFunctionWithStride<32>(f), p, repeats);
   const double ref = kAutodiffStride == 4 ? t4 : kAutodiffStride == 8 ? t8 : kAutodiffStride == 16 ? t16 : t32;
   std::printf("| %s | %d | %.1f (%.2f) | %.1f (%.2f) | %.1f (%.2f) | %.1f (%.2f) |\n", name, n, t4,
               t4 / ref, t8, t8 / ref, t16, t16 / ref, t32, t32 / ref);
@@ -109,9 +118,9 @@ std::vector<double> Filled(int n, double base) {
   return v;
 }
 
-int StrideMode() {
+int StrideMode(const BenchmarkOptions& o) {
   auto cartpole = LoadRobotFromFile(DefaultRobotDirectory() + "/dirtrel_robot_cartpole.so");
-  PreparedProblem lin = PrepareProblemFile(FLAGS_problem);
+  PreparedProblem lin = PrepareProblemFile(o.problem);
   const int nx = lin.robot->NumStates(), nu = lin.robot->NumInputs(), np = PackedSize(nx);
   auto cache = std::make_shared<LinearizationCache>(lin.robot, Integrator::kMidpoint,
                                                     std::vector<LinearizationCache::KnotPointers>{});
@@ -122,25 +131,25 @@ int StrideMode() {
   }
   const int c = 3;
   std::printf("Evaluate() with Jacobians, microseconds (relative to stride %d), %d calls each\n\n",
-              kAutodiffStride, FLAGS_repeats);
+              kAutodiffStride, o.repeats);
   std::printf("| block | parameters | stride 4 | stride 8 | stride 16 | stride 32 |\n");
   std::printf("|---|---|---|---|---|---|\n");
   StrideRow("dynamics defect, cart-pole (rk4)", DynamicsDefectResidual(cartpole, Integrator::kRk4),
-            {{0.1, 0.5, -0.2, 0.3}, {1.5}, {0.05}, {0.11, 0.52, -0.18, 0.31}});
+            {{0.1, 0.5, -0.2, 0.3}, {1.5}, {0.05}, {0.11, 0.52, -0.18, 0.31}}, o.repeats);
   StrideRow("Riccati defect, linear nx=12 (autodiff)",
             RiccatiDefectResidual(cache, -1, lin.problem.lqr.Q, lin.problem.lqr.R),
-            {Filled(nx, 0.1), Filled(nu, 0.2), {0.05}, P, P});
-  StrideRow("funnel defect, linear nx=12 (autodiff)",
-            FunnelDefectResidual(cache, -1, lin.problem.lqr.R,
-                                 Eigen::MatrixXd::Identity(3, 3) * 0.2, c),
-            {Filled(nx, 0.1), Filled(nu, 0.2), {0.05}, P, Filled(nx * c, 0.01),
-             Filled(nx * c, 0.02)});
+            {Filled(nx, 0.1), Filled(nu, 0.2), {0.05}, P, P}, o.repeats);
+  StrideRow(
+      "funnel defect, linear nx=12 (autodiff)",
+      FunnelDefectResidual(cache, -1, lin.problem.lqr.R, Eigen::MatrixXd::Identity(3, 3) * 0.2, c),
+      {Filled(nx, 0.1), Filled(nu, 0.2), {0.05}, P, Filled(nx * c, 0.01), Filled(nx * c, 0.02)},
+      o.repeats);
   Bounds b;
   b.lower = Eigen::VectorXd::Constant(nx, -5.0);
   b.upper = Eigen::VectorXd::Constant(nx, 5.0);
   StrideRow("robust state bounds (paper), nx=12",
             RobustStateBoundResidual(b, RobustRule::kPaper, nx, c),
-            {Filled(nx, 0.1), Filled(nx * c, 0.01)});
+            {Filled(nx, 0.1), Filled(nx * c, 0.01)}, o.repeats);
   return 0;
 }
 
@@ -150,7 +159,7 @@ struct IterationTiming {
 };
 
 IterationTiming TimeIterations(const PreparedProblem& p, const TrajectoryVariables& warm,
-                               bool analytic) {
+                               bool analytic, const BenchmarkOptions& o) {
   Problem problem = p.problem;
   problem.solver.analytic_lifted_jacobians = analytic;
   TrajectoryVariables vars = warm;
@@ -159,9 +168,9 @@ IterationTiming TimeIterations(const PreparedProblem& p, const TrajectoryVariabl
   d->penalized->EstimateEqualityMultipliers();
   AugmentedLagrangianOptions al = OuterLoopOptions(problem);
   ceres::Solver::Options options = InnerSolverOptions(al);
-  options.max_num_iterations = FLAGS_iterations;
+  options.max_num_iterations = o.iterations;
   options.function_tolerance = options.gradient_tolerance = options.parameter_tolerance = 0.0;
-  if (FLAGS_linear_solver == "schur") {
+  if (o.linear_solver == "schur") {
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
     std::vector<double*> blocks;
     d->penalized->problem().GetParameterBlocks(&blocks);
@@ -170,7 +179,7 @@ IterationTiming TimeIterations(const PreparedProblem& p, const TrajectoryVariabl
     options.linear_solver_ordering = ordering;
     options.linear_solver_type = ceres::SPARSE_SCHUR;
   }
-  if (FLAGS_linear_solver == "eigen") {
+  if (o.linear_solver == "eigen") {
     options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   }
   ceres::Solver::Summary summary;
@@ -221,9 +230,8 @@ void FloorRow(const std::string& robot, int N, const char* method, const Factori
 
 // --cases as (problem file, N) pairs; throws InputError on an item that is not problem@N or
 // whose problem file does not load.
-std::vector<std::pair<std::string, int>> Cases() {
+std::vector<std::pair<std::string, int>> Cases(const std::string& cases) {
   std::vector<std::pair<std::string, int>> out;
-  const std::string cases = FLAGS_cases;
   for (size_t at = 0; at < cases.size();) {
     const size_t comma = std::min(cases.find(',', at), cases.size());
     const std::string item = cases.substr(at, comma - at);
@@ -247,11 +255,11 @@ std::vector<std::pair<std::string, int>> Cases() {
   return out;
 }
 
-int FloorMode() {
-  const std::vector<std::pair<std::string, int>> cases = Cases();
-  const double dense_rate = DenseFactorisationRate(FLAGS_dense_size, FLAGS_factor_repeats);
+int FloorMode(const BenchmarkOptions& o) {
+  const std::vector<std::pair<std::string, int>> cases = Cases(o.cases);
+  const double dense_rate = DenseFactorisationRate(o.dense_size, o.factor_repeats);
   std::printf("CHOLMOD's factorisation of a dense %d x %d SPD matrix: %.2f GFlop/s\n\n",
-              FLAGS_dense_size, FLAGS_dense_size, 1e-9 * dense_rate);
+              o.dense_size, o.dense_size, 1e-9 * dense_rate);
   std::printf("| problem | N | method | unknowns | nnz(J) | J'J MFlop | factorisation MFlop | "
               "nnz(L) | factorisation ms | GFlop/s | floor ms |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -260,10 +268,10 @@ int FloorMode() {
     PenalizedProblem dirtran;
     TrajectoryVariables dirtran_vars = w.vars;
     AddDirtranTerms(w.prepared.problem, w.prepared.robot, &dirtran_vars, &dirtran);
-    const FactorisationCost a = MeasureFactorisation(dirtran.problem(), FLAGS_factor_repeats);
+    const FactorisationCost a = MeasureFactorisation(dirtran.problem(), o.factor_repeats);
     TrajectoryVariables dirtrel_vars = w.vars;
     auto d = MakeDirtrelProblem(w.prepared.problem, w.prepared.robot, &dirtrel_vars);
-    const FactorisationCost b = MeasureFactorisation(d->penalized->problem(), FLAGS_factor_repeats);
+    const FactorisationCost b = MeasureFactorisation(d->penalized->problem(), o.factor_repeats);
     const std::string& robot = w.prepared.problem.robot;
     FloorRow(robot, w.solution.N, "DIRTRAN", a, dense_rate);
     FloorRow(robot, w.solution.N, "DIRTREL", b, dense_rate);
@@ -277,40 +285,40 @@ int FloorMode() {
   return 0;
 }
 
-// Every count flag at least 1 (--knots at least 2 when given): a negative count printed
+// Every count flag at least 1 (--knots at least 2 when given): a negative count would print
 // "-2 iterations" and "-1000.00 ms" instead of an error.
-void CheckCountFlags() {
-  const std::pair<const char*, int> counts[] = {{"iterations", FLAGS_iterations},
-                                                {"factor_repeats", FLAGS_factor_repeats},
-                                                {"dense_size", FLAGS_dense_size},
-                                                {"repeats", FLAGS_repeats}};
+void CheckCountFlags(const BenchmarkOptions& o) {
+  const std::pair<const char*, int> counts[] = {{"iterations", o.iterations},
+                                                {"factor_repeats", o.factor_repeats},
+                                                {"dense_size", o.dense_size},
+                                                {"repeats", o.repeats}};
   for (const auto& [name, value] : counts) {
     if (value < 1) {
       throw InputError("--" + std::string(name) + "=" + std::to_string(value) +
                        ": give at least 1");
     }
   }
-  if (FlagGiven("knots") && (FLAGS_knots < 2 || FLAGS_knots > kMaxKnots)) {
-    throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
+  if (o.knots_given && (o.knots < 2 || o.knots > kMaxKnots)) {
+    throw InputError("--knots=" + std::to_string(o.knots) + ": give a number of knots from 2 to " +
                      std::to_string(kMaxKnots));
   }
 }
 
-int IterationMode() {
-  WarmStart w = SolveDirtran(FLAGS_problem, FLAGS_knots);
+int IterationMode(const BenchmarkOptions& o) {
+  WarmStart w = SolveDirtran(o.problem, o.knots);
   const PreparedProblem& p = w.prepared;
   const Solution& warm = w.solution;
   TrajectoryVariables& vars = w.vars;
-  std::printf("DIRTREL, %s, N = %d (nx %d, nu %d, nw %d), linear solver %s: ms per LM iteration "
-              "over %d iterations\n\n",
-              FLAGS_problem.c_str(), warm.N, warm.nx, warm.nu, warm.nw,
-              FLAGS_linear_solver.c_str(), FLAGS_iterations);
+  std::printf(
+      "DIRTREL, %s, N = %d (nx %d, nu %d, nw %d), linear solver %s: ms per LM iteration "
+      "over %d iterations\n\n",
+      o.problem.c_str(), warm.N, warm.nx, warm.nu, warm.nw, o.linear_solver.c_str(), o.iterations);
   std::printf("| lifted Jacobians | iterations | total | Jacobian evaluation | residual evaluation | "
               "linear solve | other |\n|---|---|---|---|---|---|---|\n");
   IterationTiming rows[2];
   for (int k = 0; k < 2; ++k) {
     const bool analytic = k == 0;
-    const IterationTiming t = TimeIterations(p, vars, analytic);
+    const IterationTiming t = TimeIterations(p, vars, analytic, o);
     rows[k] = t;
     std::printf("| %s | %d | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
                 analytic ? "analytic" : "autodiff", t.iterations, t.total, t.jacobian, t.residual,
@@ -326,13 +334,25 @@ int IterationMode() {
 int main(int argc, char** argv) {
   gflags::SetUsageMessage("dirtrel_benchmark --mode=stride|iteration|floor [--problem=F --knots=N]");
   dirtrel::ParseToolFlags(&argc, &argv);
+  dirtrel::BenchmarkOptions o;
+  o.mode = FLAGS_mode;
+  o.problem = FLAGS_problem;
+  o.linear_solver = FLAGS_linear_solver;
+  o.cases = FLAGS_cases;
+  o.knots = FLAGS_knots;
+  o.knots_given = dirtrel::FlagGiven("knots");
+  o.iterations = FLAGS_iterations;
+  o.nlp_max_iterations = FLAGS_nlp_max_iterations;
+  o.factor_repeats = FLAGS_factor_repeats;
+  o.dense_size = FLAGS_dense_size;
+  o.repeats = FLAGS_repeats;
   try {
-    dirtrel::CheckCountFlags();
-    if (FLAGS_mode == "stride") return dirtrel::StrideMode();
-    if (FLAGS_mode == "iteration") return dirtrel::IterationMode();
-    if (FLAGS_mode == "floor") return dirtrel::FloorMode();
-    if (FLAGS_mode == "nlp") return dirtrel::NlpMode(dirtrel::Cases(), FLAGS_nlp_max_iterations);
-    if (FLAGS_mode == "sweep") {
+    dirtrel::CheckCountFlags(o);
+    if (o.mode == "stride") return dirtrel::StrideMode(o);
+    if (o.mode == "iteration") return dirtrel::IterationMode(o);
+    if (o.mode == "floor") return dirtrel::FloorMode(o);
+    if (o.mode == "nlp") return dirtrel::NlpMode(dirtrel::Cases(o.cases), o.nlp_max_iterations);
+    if (o.mode == "sweep") {
       return dirtrel::SweepMode({51, 101, 201, 401, 801}, {2, 4, 8, 12, 16, 24}, 5);
     }
     std::fprintf(stderr, "error: --mode must be stride, iteration, floor, sweep or nlp\n");

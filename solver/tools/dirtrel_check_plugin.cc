@@ -53,6 +53,14 @@ constexpr const char* kUsage =
     "                      [--model_file=FILE] [--options=key=value,...]\n"
     "exit codes: 0 pass, 1 a check failed, 2 bad input (missing file, not a plugin, bad flag)";
 
+// The command line, read from the flags once, in main().
+struct CheckSettings {
+  int samples = 0;
+  unsigned seed = 0;
+  double range = 0.0, disturbance_range = 0.0;
+  std::string model_file, options;  // --model_file, --options: the plugin's configuration
+};
+
 // "PASS"/"FAIL" and one row of the table of checks.
 void Row(const char* check, bool pass, double error, double tolerance) {
   if (tolerance > 0) {
@@ -63,13 +71,14 @@ void Row(const char* check, bool pass, double error, double tolerance) {
 }
 
 // --model_file and --options as a RobotConfiguration. Throws PluginError on a malformed option.
-dirtrel::RobotConfiguration Configuration() {
+dirtrel::RobotConfiguration Configuration(const std::string& model_file,
+                                          const std::string& options) {
   dirtrel::RobotConfiguration c;
-  c.model_file = FLAGS_model_file;
+  c.model_file = model_file;
   std::string item;
-  for (size_t begin = 0; begin <= FLAGS_options.size() && !FLAGS_options.empty();) {
-    const size_t end = std::min(FLAGS_options.find(',', begin), FLAGS_options.size());
-    item = FLAGS_options.substr(begin, end - begin);
+  for (size_t begin = 0; begin <= options.size() && !options.empty();) {
+    const size_t end = std::min(options.find(',', begin), options.size());
+    item = options.substr(begin, end - begin);
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw dirtrel::PluginError("--options: '" + item + "' is not key=value; write e.g. "
@@ -82,10 +91,10 @@ dirtrel::RobotConfiguration Configuration() {
 }
 
 // Checks one plugin file and prints its report. Returns an exit code.
-int CheckOne(const std::string& path) {
+int CheckOne(const std::string& path, const CheckSettings& settings) {
   std::printf("dirtrel_check_plugin: %s\n", path.c_str());
   const std::shared_ptr<dirtrel::RobotModel> robot =
-      dirtrel::LoadRobotFromFile(path, Configuration());
+      dirtrel::LoadRobotFromFile(path, Configuration(settings.model_file, settings.options));
   const dirtrel::RobotModel& r = *robot;
   std::printf("  robot          %s (robot ABI version %d)\n", r.Name().c_str(),
               dirtrel::kRobotAbiVersion);
@@ -110,13 +119,14 @@ int CheckOne(const std::string& path) {
   }
   std::printf("  outputs        %s\n", dirtrel::Join(output_names, "(none)").c_str());
 
-  const dirtrel::PluginCheckReport report = dirtrel::CheckPluginDerivatives(
-      r, outputs.get(), FLAGS_samples, FLAGS_seed, FLAGS_range, FLAGS_disturbance_range);
+  const dirtrel::PluginCheckReport report =
+      dirtrel::CheckPluginDerivatives(r, outputs.get(), settings.samples, settings.seed,
+                                      settings.range, settings.disturbance_range);
   std::printf(
       "  sample points  %d: %d random (x, u, w) with seed %u, each also at w = 0;\n"
       "                 x, u entries in [-%g, %g], w entries in [-%g, %g]\n",
-      report.points, FLAGS_samples, FLAGS_seed, FLAGS_range, FLAGS_range, FLAGS_disturbance_range,
-      FLAGS_disturbance_range);
+      report.points, settings.samples, settings.seed, settings.range, settings.range,
+      settings.disturbance_range, settings.disturbance_range);
   std::printf("\n  %-38s %11s %11s   %s\n", "check", "worst error", "tolerance", "result");
   const int structure = report.structure_problems;
   const int evaluation = static_cast<int>(report.problems.size()) - structure;
@@ -246,11 +256,18 @@ int main(int argc, char** argv) {
                  "and >= 0\n", FLAGS_range, FLAGS_disturbance_range);
     return kExitBadInput;
   }
+  CheckSettings settings;
+  settings.samples = FLAGS_samples;
+  settings.seed = FLAGS_seed;
+  settings.range = FLAGS_range;
+  settings.disturbance_range = FLAGS_disturbance_range;
+  settings.model_file = FLAGS_model_file;
+  settings.options = FLAGS_options;
   int exit_code = kExitPass;
   for (const auto& path : paths) {
     int code;
     try {
-      code = CheckOne(path);
+      code = CheckOne(path, settings);
     } catch (const dirtrel::PluginError& e) {
       std::fflush(stdout);
       std::fprintf(stderr, "error: %s\n", e.what());

@@ -12,7 +12,9 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -85,6 +87,16 @@ DEFINE_bool(list_robots, false,
 
 namespace {
 
+// The command line, read from the flags once, in main(); a flag that was not given is empty.
+struct CommandLine {
+  std::string problem, method, integrator, out, plugin_dir, robot_path, initial_guess;
+  std::string inner_solver, formulation, nlp_solver, lifted_jacobians, robust_rule;
+  std::optional<int> knots, threads, max_iterations, max_inner_iterations;
+  std::optional<double> tolerance;
+  std::string tolerance_text;  // --tolerance as written, for its message
+  bool verbose = false, plot = true, list_robots = false;
+};
+
 constexpr int kExitConverged = 0;
 using dirtrel::kExitBadInput;
 constexpr int kExitNotConverged = 3;
@@ -97,70 +109,67 @@ std::string Stem(const std::string& path) {
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
-void ApplyFlags(dirtrel::Problem* p) {
+// The flags that override the problem file, applied to it; throws InputError on a bad value.
+void ApplyFlags(const CommandLine& c, dirtrel::Problem* p) {
   using dirtrel::InputError;
-  if (!FLAGS_method.empty() && !dirtrel::ParseMethod(FLAGS_method, &p->method)) {
-    throw InputError("--method=" + FLAGS_method + ": use one of " +
+  if (!c.method.empty() && !dirtrel::ParseMethod(c.method, &p->method)) {
+    throw InputError("--method=" + c.method + ": use one of " +
                      dirtrel::Join(dirtrel::MethodNames()));
   }
-  if (!FLAGS_integrator.empty() && !dirtrel::ParseIntegrator(FLAGS_integrator, &p->integrator)) {
-    throw InputError("--integrator=" + FLAGS_integrator + ": use one of " +
+  if (!c.integrator.empty() && !dirtrel::ParseIntegrator(c.integrator, &p->integrator)) {
+    throw InputError("--integrator=" + c.integrator + ": use one of " +
                      dirtrel::Join(dirtrel::IntegratorNames()));
   }
-  using dirtrel::FlagGiven;
-  if (FlagGiven("knots")) {
-    if (FLAGS_knots < 2 || FLAGS_knots > dirtrel::kMaxKnots) {
-      throw InputError("--knots=" + std::to_string(FLAGS_knots) + ": give a number of knots from 2 to " +
-                       std::to_string(dirtrel::kMaxKnots));
+  if (c.knots) {
+    if (*c.knots < 2 || *c.knots > dirtrel::kMaxKnots) {
+      throw InputError("--knots=" + std::to_string(*c.knots) +
+                       ": give a number of knots from 2 to " + std::to_string(dirtrel::kMaxKnots));
     }
-    p->knots = FLAGS_knots;
+    p->knots = *c.knots;
   }
-  if (!FLAGS_robust_rule.empty() && !dirtrel::ParseRobustRule(FLAGS_robust_rule, &p->robust.rule)) {
-    throw InputError("--robust_rule=" + FLAGS_robust_rule + ": use one of " +
+  if (!c.robust_rule.empty() && !dirtrel::ParseRobustRule(c.robust_rule, &p->robust.rule)) {
+    throw InputError("--robust_rule=" + c.robust_rule + ": use one of " +
                      dirtrel::Join(dirtrel::RobustRuleNames()));
   }
   // Each count flag, when given, must be at least 1: 0 is not "the default".
-  const std::pair<const char*, int*> counts[] = {
-      {"threads", &p->solver.threads},
-      {"max_iterations", &p->solver.max_outer_iterations},
-      {"max_inner_iterations", &p->solver.max_inner_iterations}};
-  for (const auto& [name, target] : counts) {
-    if (!FlagGiven(name)) continue;
-    const int value = std::stoi(gflags::GetCommandLineFlagInfoOrDie(name).current_value);
-    if (value < 1) {
-      throw InputError("--" + std::string(name) + "=" + std::to_string(value) +
+  const std::tuple<const char*, const std::optional<int>&, int*> counts[] = {
+      {"threads", c.threads, &p->solver.threads},
+      {"max_iterations", c.max_iterations, &p->solver.max_outer_iterations},
+      {"max_inner_iterations", c.max_inner_iterations, &p->solver.max_inner_iterations}};
+  for (const auto& [name, value, target] : counts) {
+    if (!value) continue;
+    if (*value < 1) {
+      throw InputError("--" + std::string(name) + "=" + std::to_string(*value) +
                        ": give at least 1 (leave the flag out for the problem file's value)");
     }
-    *target = value;
+    *target = *value;
   }
-  if (!FLAGS_lifted_jacobians.empty()) {
-    if (FLAGS_lifted_jacobians != "analytic" && FLAGS_lifted_jacobians != "autodiff") {
-      throw InputError("--lifted_jacobians=" + FLAGS_lifted_jacobians + ": use analytic or autodiff");
+  if (!c.lifted_jacobians.empty()) {
+    if (c.lifted_jacobians != "analytic" && c.lifted_jacobians != "autodiff") {
+      throw InputError("--lifted_jacobians=" + c.lifted_jacobians + ": use analytic or autodiff");
     }
-    p->solver.analytic_lifted_jacobians = FLAGS_lifted_jacobians == "analytic";
+    p->solver.analytic_lifted_jacobians = c.lifted_jacobians == "analytic";
   }
-  if (!FLAGS_inner_solver.empty() &&
-      !dirtrel::ParseInnerSolver(FLAGS_inner_solver, &p->solver.dirtrel_inner_solver)) {
-    throw InputError("--inner_solver=" + FLAGS_inner_solver + ": use one of " +
+  if (!c.inner_solver.empty() &&
+      !dirtrel::ParseInnerSolver(c.inner_solver, &p->solver.dirtrel_inner_solver)) {
+    throw InputError("--inner_solver=" + c.inner_solver + ": use one of " +
                      dirtrel::Join(dirtrel::InnerSolverNames()));
   }
-  if (!FLAGS_formulation.empty() &&
-      !dirtrel::ParseFormulation(FLAGS_formulation, &p->solver.formulation)) {
-    throw InputError("--formulation=" + FLAGS_formulation + ": use one of " +
+  if (!c.formulation.empty() && !dirtrel::ParseFormulation(c.formulation, &p->solver.formulation)) {
+    throw InputError("--formulation=" + c.formulation + ": use one of " +
                      dirtrel::Join(dirtrel::FormulationNames()));
   }
-  if (!FLAGS_nlp_solver.empty() &&
-      !dirtrel::ParseNlpSolver(FLAGS_nlp_solver, &p->solver.nlp_solver)) {
-    throw InputError("--nlp_solver=" + FLAGS_nlp_solver + ": use one of " +
+  if (!c.nlp_solver.empty() && !dirtrel::ParseNlpSolver(c.nlp_solver, &p->solver.nlp_solver)) {
+    throw InputError("--nlp_solver=" + c.nlp_solver + ": use one of " +
                      dirtrel::Join(dirtrel::NlpSolverNames()));
   }
-  if (FlagGiven("tolerance")) {
-    if (!std::isfinite(FLAGS_tolerance) || !(FLAGS_tolerance > 0.0)) {
-      throw InputError("--tolerance=" + gflags::GetCommandLineFlagInfoOrDie("tolerance").current_value +
+  if (c.tolerance) {
+    if (!std::isfinite(*c.tolerance) || !(*c.tolerance > 0.0)) {
+      throw InputError("--tolerance=" + c.tolerance_text +
                        ": give a finite number > 0, e.g. 1e-6 (leave the flag out for the "
                        "problem file's value)");
     }
-    p->solver.tolerance = FLAGS_tolerance;
+    p->solver.tolerance = *c.tolerance;
   }
 }
 
@@ -193,12 +202,12 @@ void PrintRobot(const dirtrel::RobotModel& robot, const std::string& path) {
 
 // --list_robots: the --robot_path file (if given), then every robot on the search path, in
 // the order the loader searches it (the first robot of a name is the one a problem file gets).
-int ListRobots() {
-  const std::vector<std::string> search_path = dirtrel::RobotSearchPath(FLAGS_plugin_dir);
+int ListRobots(const std::string& plugin_dir, const std::string& robot_path) {
+  const std::vector<std::string> search_path = dirtrel::RobotSearchPath(plugin_dir);
   std::printf("robot plugin search path: %s\n", dirtrel::Join(search_path, "(none)").c_str());
   int count = 0;
-  if (!FLAGS_robot_path.empty()) {
-    PrintRobot(*dirtrel::LoadRobotFromFile(FLAGS_robot_path), FLAGS_robot_path);
+  if (!robot_path.empty()) {
+    PrintRobot(*dirtrel::LoadRobotFromFile(robot_path), robot_path);
     ++count;
   }
   std::vector<std::string> problems;
@@ -310,31 +319,29 @@ void PrintInfeasible(const dirtrel::Solution& s, const std::string& json) {
               "  input bounds must allow the motion), or widen time.max.\n");
 }
 
-int Run() {
-  if (FLAGS_list_robots) return ListRobots();
-  if (FLAGS_problem.empty()) {
+int Run(const CommandLine& c) {
+  if (c.list_robots) return ListRobots(c.plugin_dir, c.robot_path);
+  if (c.problem.empty()) {
     throw dirtrel::InputError("--problem is required, e.g. --problem=data/problems/pendulum.yaml");
   }
-  dirtrel::ProblemFile file = dirtrel::LoadProblemFile(FLAGS_problem);
-  ApplyFlags(&file.problem);
+  dirtrel::ProblemFile file = dirtrel::LoadProblemFile(c.problem);
+  ApplyFlags(c, &file.problem);
 
   dirtrel::PreparedProblem prepared = dirtrel::PrepareProblem(
-      std::move(file), dirtrel::RobotSearchPath(FLAGS_plugin_dir), FLAGS_robot_path);
+      std::move(file), dirtrel::RobotSearchPath(c.plugin_dir), c.robot_path);
   const dirtrel::Problem& problem = prepared.problem;
   std::shared_ptr<dirtrel::RobotModel> robot = prepared.robot;
 
   dirtrel::SolveOptions options;
-  options.ceres_progress = FLAGS_verbose;
-  if (!FLAGS_initial_guess.empty()) {
-    dirtrel::RequireCompleteOutputSet(FLAGS_initial_guess);
-    const dirtrel::Solution previous = dirtrel::ReadSolutionJson(FLAGS_initial_guess);
-    dirtrel::CheckSolutionNumbers(previous, FLAGS_initial_guess,
-                                  dirtrel::SolutionUse::kInitialGuess);
-    options.initial_guess =
-        dirtrel::GuessFromSolution(problem, *robot, previous, FLAGS_initial_guess);
-    options.initial_guess_source = FLAGS_initial_guess;
+  options.ceres_progress = c.verbose;
+  if (!c.initial_guess.empty()) {
+    dirtrel::RequireCompleteOutputSet(c.initial_guess);
+    const dirtrel::Solution previous = dirtrel::ReadSolutionJson(c.initial_guess);
+    dirtrel::CheckSolutionNumbers(previous, c.initial_guess, dirtrel::SolutionUse::kInitialGuess);
+    options.initial_guess = dirtrel::GuessFromSolution(problem, *robot, previous, c.initial_guess);
+    options.initial_guess_source = c.initial_guess;
   }
-  const std::string out_dir = FLAGS_out.empty() ? "out/" + Stem(FLAGS_problem) : FLAGS_out;
+  const std::string out_dir = c.out.empty() ? "out/" + Stem(c.problem) : c.out;
   // Locked, checked writable and cleaned of a killed run's temporaries before the solve.
   const dirtrel::OutputDirectory out = dirtrel::OutputDirectory::Open(out_dir);
   for (const std::string& name : out.removed_temporaries()) {
@@ -358,7 +365,7 @@ int Run() {
   dirtrel::WriteTrajectoryCsv(s, out_dir + "/trajectory.csv");
   std::string plot_message;
   bool plotted = false;
-  if (FLAGS_plot) {
+  if (c.plot) {
     dirtrel::PlotOptions plot_options;
     plot_options.title = robot->Name() + " " + s.method + " (" + s.integrator + ", N = " +
                          std::to_string(s.N) + ")";
@@ -393,7 +400,7 @@ int Run() {
   }
   std::printf("wrote %s, %s/trajectory.csv%s\n", json.c_str(), out_dir.c_str(),
               plotted ? (", " + out_dir + "/trajectory.png").c_str() : "");
-  if (FLAGS_plot && !plotted) std::fprintf(stderr, "warning: no plot: %s\n", plot_message.c_str());
+  if (c.plot && !plotted) std::fprintf(stderr, "warning: no plot: %s\n", plot_message.c_str());
   // "stalled": an auto run whose best iterate came from a run that stalled.
   if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
     PrintNotConvergedHint(problem, s, json);
@@ -414,5 +421,32 @@ int main(int argc, char** argv) {
       "  dirtrel_solve --problem=data/problems/pendulum.yaml [--method=dirtrel] [--out=DIR]\n"
       "exit codes: 0 converged, 2 bad input, 3 not converged (best iterate still written),\n"
       "4 locally infeasible (the unmet constraints are listed), 1 unexpected internal error",
-      Run);
+      [] {
+        using dirtrel::FlagGiven;
+        CommandLine c;
+        c.problem = FLAGS_problem;
+        c.method = FLAGS_method;
+        c.integrator = FLAGS_integrator;
+        c.out = FLAGS_out;
+        c.plugin_dir = FLAGS_plugin_dir;
+        c.robot_path = FLAGS_robot_path;
+        c.initial_guess = FLAGS_initial_guess;
+        c.inner_solver = FLAGS_inner_solver;
+        c.formulation = FLAGS_formulation;
+        c.nlp_solver = FLAGS_nlp_solver;
+        c.lifted_jacobians = FLAGS_lifted_jacobians;
+        c.robust_rule = FLAGS_robust_rule;
+        if (FlagGiven("knots")) c.knots = FLAGS_knots;
+        if (FlagGiven("threads")) c.threads = FLAGS_threads;
+        if (FlagGiven("max_iterations")) c.max_iterations = FLAGS_max_iterations;
+        if (FlagGiven("max_inner_iterations")) c.max_inner_iterations = FLAGS_max_inner_iterations;
+        if (FlagGiven("tolerance")) {
+          c.tolerance = FLAGS_tolerance;
+          c.tolerance_text = gflags::GetCommandLineFlagInfoOrDie("tolerance").current_value;
+        }
+        c.verbose = FLAGS_verbose;
+        c.plot = FLAGS_plot;
+        c.list_robots = FLAGS_list_robots;
+        return Run(c);
+      });
 }

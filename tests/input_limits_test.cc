@@ -180,9 +180,13 @@ TEST(InputLimits, OversizedProblemFileIsRejectedBeforeParsing) {
 class CorruptSolution : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const RunResult r = RunTool("dirtrel_solve", "--problem=" + Pendulum() +
-                                                 " --max_iterations=2 --noplot --out=" +
-                                                 TempPath("corrupt_source"));
+    // Two augmented-Lagrangian iterations: DIRTRAN's default, the interior point, has its own
+    // budget (--max_inner_iterations) and converges.
+    const RunResult r =
+        RunTool("dirtrel_solve", "--problem=" + Pendulum() +
+                                     " --nlp_solver=augmented_lagrangian --max_iterations=2 "
+                                     "--noplot --out=" +
+                                     TempPath("corrupt_source"));
     ASSERT_EQ(r.exit_code, 3) << r.output;  // not converged in 2 iterations, still written
   }
   static Solution Source() { return ReadSolutionJson(TempPath("corrupt_source") + "/solution.json"); }

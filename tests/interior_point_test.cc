@@ -110,6 +110,39 @@ TEST(InteriorPoint, SolvesASmallNlpWithCurvedEqualityAndActiveBound) {
   EXPECT_LE(r.kkt.stationarity, 1e-9);
 }
 
+// The same NLP with its equality written in other units, c = 1e6 (x0^2 + x1 - 1): the same x,
+// lambda = 0.5e-6. Its row of J_c' J_c is 1e12 times larger, so a fixed regularisation 1e-9
+// would put entries of 1e21 next to the Hessian's 2 in the eliminated matrix, and the
+// Cholesky factor's rounding (1e21 eps = 1e5) would swamp the curvature on the constraint's
+// null space. The row-relative regularisation keeps that ratio at 1e9 whatever the units.
+struct ScaledParabola {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = 1e6 * (x[0] * x[0] + x[1] - T(1.0));
+    return true;
+  }
+};
+TEST(InteriorPoint, SolvesTheSmallNlpWithItsEqualityInOtherUnits) {
+  double x[2] = {-1.0, 3.0};
+  PenalizedProblem pp;
+  pp.AddCost(std::make_unique<ceres::AutoDiffCostFunction<Distance, 2, 2>>(new Distance), {x},
+             "distance");
+  pp.AddEquality(
+      std::make_unique<ceres::AutoDiffCostFunction<ScaledParabola, 1, 2>>(new ScaledParabola),
+      {x}, "parabola");
+  pp.AddInequality(std::make_unique<ceres::AutoDiffCostFunction<UpperBound, 1, 2>>(new UpperBound),
+                   {x}, "upper bound");
+  InteriorPointOptions options;
+  options.tolerance = 1e-9;
+  options.optimality_tolerance = 1e-9;
+  const AugmentedLagrangianResult r = SolveInteriorPoint(&pp, options, nullptr);
+  ASSERT_TRUE(r.converged) << r.StatusText();
+  EXPECT_NEAR(x[0], 0.5, kSolved);
+  EXPECT_NEAR(x[1], 0.75, kSolved);
+  EXPECT_NEAR(pp.constraint_block(0).lambda[0], 0.5e-6, 1e-6 * kSolved);
+  EXPECT_LE(r.outer_iterations, 30);
+}
+
 TEST(InteriorPoint, StopsAtTheIterationBudgetWithTheBestIterate) {
   SmallNlp nlp;
   InteriorPointOptions options;
@@ -267,6 +300,17 @@ TEST(InteriorPoint, PendulumAtN401ReachesTheOptimum) {
   const AugmentedLagrangianResult r = SolveInteriorPoint(&t.pp, InteriorPointOptions(), nullptr);
   ASSERT_TRUE(r.converged) << r.StatusText();
   EXPECT_NEAR(t.T(), 1.6040, 1.6040e-3);
+}
+
+// At N = 801 the defects' rows (derivative form, 1/h = 499) are 16 times the scale of N = 51's:
+// with the row-relative regularisation the method still converges to T = 1.6041 s, in no more
+// iterations than IPOPT takes on the same NLP (142, docs/benchmarks.md).
+TEST(InteriorPoint, PendulumAtN801ConvergesInAboutAsManyIterationsAsAtN51) {
+  Transcribed t("pendulum.yaml", 801);
+  const AugmentedLagrangianResult r = SolveInteriorPoint(&t.pp, InteriorPointOptions(), nullptr);
+  ASSERT_TRUE(r.converged) << r.StatusText();
+  EXPECT_NEAR(t.T(), 1.6041, 1.6041e-3);
+  EXPECT_LE(r.outer_iterations, 142);
 }
 
 // The quadrotor through the forest at N = 121 from the straight line through the trees: the

@@ -55,6 +55,21 @@ double Infeasibility(const NlpBlocks& nlp, const VectorXd& s) {
   return nlp.Equalities().lpNorm<1>() + (nlp.Inequalities() - s).lpNorm<1>();
 }
 
+// The equality rows' regularisation delta_c_i = delta (1 + |grad c_i|^2): relative to the
+// scale of each row's J_c' J_c, so that the eliminated matrix's condition, and with it the
+// accuracy of the step on the constraints' null space, does not grow with the rows' scale
+// (the defects' 1/h grows with N).
+VectorXd EqualityRegularisation(const NlpBlocks& nlp, double delta) {
+  VectorXd d(nlp.num_equalities());
+  for (const NlpBlocks::Block& b : nlp.blocks()) {
+    if (b.kind != Kind::kEquality) continue;
+    for (int i = 0; i < b.rows; ++i) {
+      d[b.first_row + i] = delta * (1.0 + b.jacobian.row(i).squaredNorm());
+    }
+  }
+  return d;
+}
+
 // Slacks for the constraint values g, pushed inside (IPOPT's kappa_1 = 1e-2).
 VectorXd PushedInside(const VectorXd& g) {
   return g.unaryExpr([](double v) { return std::max(v, 1e-2 * std::max(1.0, std::abs(v))); });
@@ -205,13 +220,16 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
 
     // The eliminated Newton matrix: the Lagrangian's Hessian (the inequality multipliers are
-    // -y in L = f + lambda' c - y' g), plus J_c' J_c / delta_c and J_g' Sigma J_g.
+    // -y in L = f + lambda' c - y' g), plus J_c' Delta_c^-1 J_c and J_g' Sigma J_g.
     const VectorXd sigma = y.cwiseQuotient(s);
+    const VectorXd delta_c = EqualityRegularisation(nlp, options.delta_c);
     const bool hessian_ok = AssembleLagrangianHessian(
         nlp, 1.0, lambda, -y,
         [&](const NlpBlocks::Block& b, Eigen::MatrixXd* block) {
           if (b.kind == Kind::kEquality) {
-            *block += b.jacobian.transpose() * b.jacobian / options.delta_c;
+            *block += b.jacobian.transpose() *
+                      delta_c.segment(b.first_row, b.rows).cwiseInverse().asDiagonal() *
+                      b.jacobian;
           } else if (b.kind == Kind::kInequality) {
             *block += b.jacobian.transpose() * sigma.segment(b.first_row, b.rows).asDiagonal() *
                       b.jacobian;
@@ -227,7 +245,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     g = nlp.Inequalities();
     const VectorXd rhs =
         -grad_f - nlp.InequalityTransposeTimes(sigma.cwiseProduct(g - s) - mu * s.cwiseInverse()) -
-        nlp.EqualityTransposeTimes(c) / options.delta_c;
+        nlp.EqualityTransposeTimes(lambda + c.cwiseQuotient(delta_c));
     // Inertia correction: the smallest delta_w (0, else from a third of the last one up by
     // factors of 8) for which the matrix is positive definite.
     double delta_w = 0.0;
@@ -258,7 +276,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     if (delta_w > 0.0) delta_w_last = delta_w;
     const VectorXd dz = cholesky.solve(rhs);
-    const VectorXd lambda_plus = (nlp.EqualityTimes(dz) + c) / options.delta_c;
+    const VectorXd lambda_plus = lambda + (nlp.EqualityTimes(dz) + c).cwiseQuotient(delta_c);
     const VectorXd ds = nlp.InequalityTimes(dz) + g - s;
     const VectorXd dy = mu * s.cwiseInverse() - y - sigma.cwiseProduct(ds);
 
@@ -317,7 +335,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
         const VectorXd rhs_soc =
             -grad_f -
             nlp.InequalityTransposeTimes(sigma.cwiseProduct(r_soc) - mu * s.cwiseInverse()) -
-            nlp.EqualityTransposeTimes(c_soc) / options.delta_c;
+            nlp.EqualityTransposeTimes(lambda + c_soc.cwiseQuotient(delta_c));
         const VectorXd dz_soc = cholesky.solve(rhs_soc);
         const VectorXd ds_soc = nlp.InequalityTimes(dz_soc) + r_soc;
         const double alpha_soc = FractionToBoundary(s, ds_soc, tau);

@@ -10,11 +10,14 @@
 //
 // Each iteration takes the Newton step on the barrier problem's KKT conditions. With
 // Sigma = diag(y / s), eliminating ds and dy leaves
-//     [ W + J_g' Sigma J_g + delta_w I   J_c'       ] [ dz      ]   [ -grad f - J_g' b ]
-//     [ J_c                              -delta_c I ] [ lambda+ ] = [ -c               ]
-// with b = Sigma (g - s) - mu / s,
-// and eliminating lambda+ = (J_c dz + c) / delta_c leaves one sparse symmetric matrix,
-//     W + J_g' Sigma J_g + J_c' J_c / delta_c + delta_w I,
+//     [ W + J_g' Sigma J_g + delta_w I   J_c'     ] [ dz      ]   [ -grad L - J_g' b ]
+//     [ J_c                              -Delta_c ] [ dlambda ] = [ -c               ]
+// with grad L = grad f + J_c' lambda,
+// b = Sigma (g - s) - mu / s and the primal-dual regularisation Delta_c =
+// diag(delta_c (1 + |grad c_i|^2)), relative to each row's scale (it moves the step, not the
+// solution: at dz = 0, dlambda = 0 the constraints hold exactly). Eliminating
+// dlambda = Delta_c^-1 (J_c dz + c) leaves one sparse symmetric matrix,
+//     W + J_g' Sigma J_g + J_c' Delta_c^-1 J_c + delta_w I,
 // which is positive definite exactly when the KKT matrix has the inertia of a descent step
 // (n positive, m negative eigenvalues): a failed Cholesky raises delta_w (inertia correction).
 // W is the Hessian of the Lagrangian, block by block: each cost term's exact Hessian
@@ -47,7 +50,8 @@ struct InteriorPointOptions {
   double optimality_tolerance = 1e-6;  // scaled stationarity and complementarity
   int max_iterations = 500;
   double mu_initial = 0.1;
-  // The equality rows' quasi-definite regularisation; lambda+ carries an O(delta_c) error.
+  // The equality rows' quasi-definite regularisation, relative: row i gets
+  // delta_c (1 + |grad c_i|^2).
   double delta_c = 1e-9;
   // Line search: backtracking steps (halving) before the iteration counts as a failed search.
   int max_backtracks = 40;

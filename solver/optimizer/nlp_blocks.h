@@ -9,7 +9,8 @@
 // multipliers (interior_point.h) use it.
 //
 // Rows: c and g stack their blocks in the order the problem added them; columns follow the
-// order of ceres::Problem::GetParameterBlocks.
+// order in which the blocks (costs, then constraints) first use the parameter blocks, so that
+// the order, and with it the factorisation's rounding, is the same in every run.
 #ifndef DIRTREL_SOLVER_OPTIMIZER_NLP_BLOCKS_H_
 #define DIRTREL_SOLVER_OPTIMIZER_NLP_BLOCKS_H_
 

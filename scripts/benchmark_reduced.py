@@ -3,8 +3,9 @@
 docs/benchmarks.md's "Reduced against lifted" table: for each problem and N, DIRTRAN's solve
 time (the warm start), and DIRTREL's own solve time (solution.json's dirtrel_seconds), outer
 and inner iterations, l_W and convergence with --formulation=lifted (the default inner
-solver, auto), --formulation=reduced (its default step, Gauss-Newton) and --formulation=reduced
---inner_solver=quasi_newton, and each DIRTREL/DIRTRAN ratio. Before it,
+solver, auto), --formulation=reduced (its default step, Gauss-Newton), --formulation=reduced
+--inner_solver=quasi_newton and --inner_solver=interior_point (the lifted NLP solved by the
+interior point), and each DIRTREL/DIRTRAN ratio. Before it,
 the time per LM iteration at nx = 12 (N = 61) and nx = 14 (N = 80, data/problems/linear14.yaml,
 the KUKA arm's size) for DIRTRAN and both formulations. Then dirtrel_benchmark --mode=sweep:
 the reduced sweeps' times against N and nx.
@@ -26,11 +27,13 @@ from dirtrel_runs import ROOT, solve
 # The DIRTREL runs of the table: name -> dirtrel_solve flags.
 RUNS = [("lifted", ["--formulation=lifted"]),
         ("reduced", ["--formulation=reduced"]),
-        ("quasi_newton", ["--formulation=reduced", "--inner_solver=quasi_newton"])]
+        ("quasi_newton", ["--formulation=reduced", "--inner_solver=quasi_newton"]),
+        ("interior_point", ["--formulation=lifted", "--inner_solver=interior_point"])]
 
 
 def row(problem, N, runs):
-    lifted, reduced, qn = runs["lifted"], runs["reduced"], runs["quasi_newton"]
+    lifted, reduced, qn, ip = (runs["lifted"], runs["reduced"], runs["quasi_newton"],
+                               runs["interior_point"])
     dirtran = lifted["warm_start"]["seconds"]
 
     def cell(s):
@@ -38,10 +41,12 @@ def row(problem, N, runs):
         return "%.3f%s (%d/%d)" % (s["dirtrel_seconds"], mark, s["outer_iterations"],
                                    s["inner_iterations"])
 
-    return "| %s | %d | %.3f | %s | %.1f | %s | %.1f | %s | %.1f | %.4g / %.4g / %.4g |" % (
+    return ("| %s | %d | %.3f | %s | %.1f | %s | %.1f | %s | %.1f | %s | %.1f | "
+            "%.4g / %.4g / %.4g / %.4g |") % (
         problem, N, dirtran, cell(lifted), lifted["dirtrel_seconds"] / dirtran, cell(reduced),
         reduced["dirtrel_seconds"] / dirtran, cell(qn), qn["dirtrel_seconds"] / dirtran,
-        lifted["cost"]["robust"], reduced["cost"]["robust"], qn["cost"]["robust"])
+        cell(ip), ip["dirtrel_seconds"] / dirtran, lifted["cost"]["robust"],
+        reduced["cost"]["robust"], qn["cost"]["robust"], ip["cost"]["robust"])
 
 
 def iteration_rows(build, tmp, cases):
@@ -90,8 +95,9 @@ def main():
         else:
             print("| problem | N | DIRTRAN s | lifted s (outer/inner) | lifted/DIRTRAN | "
                   "reduced s (outer/inner) | reduced/DIRTRAN | quasi-Newton s (outer/inner) | "
-                  "quasi-Newton/DIRTRAN | l_W lifted / reduced / quasi-Newton |")
-            print("|---|---|---|---|---|---|---|---|---|---|")
+                  "quasi-Newton/DIRTRAN | interior point s (outer/inner) | "
+                  "interior point/DIRTRAN | l_W lifted / reduced / quasi-Newton / interior point |")
+            print("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for problem in filter(None, args.problems.split(",")):
             for N in [int(k) for k in args.knots.split(",")]:
                 runs = {}

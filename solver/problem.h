@@ -35,8 +35,10 @@ enum class InequalityMethod { kPenalty, kBarrier };
 // The reduced formulation has no defects: there `projected` and `auto` are the projected LM
 // without dependent variables, `ceres` is Ceres' LM, and `quasi_newton` is
 // SolveStructuredQuasiNewton (optimizer/structured_quasi_newton.h), which needs the reduced
-// formulation (with formulation auto it selects reduced).
-enum class InnerSolver { kProjected, kCeres, kAuto, kQuasiNewton };
+// formulation (with formulation auto it selects reduced). `interior_point` solves the lifted
+// NLP with SolveInteriorPoint (optimizer/interior_point.h) instead of the augmented-Lagrangian
+// loop; it needs the lifted formulation (with formulation auto it selects lifted).
+enum class InnerSolver { kProjected, kCeres, kAuto, kQuasiNewton, kInteriorPoint };
 constexpr int kAutoInnerSolverStages = 3;     // ceres, projected, ceres
 constexpr int kAutoStallOuterIterations = 3;  // stalled outer iterations before a switch
 // DIRTREL's formulation: `lifted` makes P_i and S_i decision variables tied to the trajectory

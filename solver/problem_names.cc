@@ -58,6 +58,8 @@ const char* ToString(InnerSolver solver) {
       return "auto";
     case InnerSolver::kQuasiNewton:
       return "quasi_newton";
+    case InnerSolver::kInteriorPoint:
+      return "interior_point";
   }
   return "unknown";
 }
@@ -94,7 +96,8 @@ constexpr RobustRule kRobustRules[] = {RobustRule::kPaper, RobustRule::kSupport}
 constexpr InequalityMethod kInequalityMethods[] = {InequalityMethod::kPenalty,
                                                    InequalityMethod::kBarrier};
 constexpr InnerSolver kInnerSolvers[] = {InnerSolver::kProjected, InnerSolver::kCeres,
-                                         InnerSolver::kAuto, InnerSolver::kQuasiNewton};
+                                         InnerSolver::kAuto, InnerSolver::kQuasiNewton,
+                                         InnerSolver::kInteriorPoint};
 constexpr Formulation kFormulations[] = {Formulation::kAuto, Formulation::kReduced,
                                          Formulation::kLifted};
 constexpr NlpSolver kNlpSolvers[] = {NlpSolver::kAuto, NlpSolver::kAugmentedLagrangian,

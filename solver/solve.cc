@@ -185,7 +185,16 @@ DirtrelRun RunDirtrelWith(InnerSolver inner, const Problem& problem,
     }
   }
   DirtrelRun run;
-  run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);
+  if (inner == InnerSolver::kInteriorPoint) {
+    // The lifted NLP as it stands: every defect an equality, every robust bound an
+    // inequality, the Riccati and funnel defects' curvature in the Newton matrix.
+    InteriorPointOptions ip;
+    ip.tolerance = al.tolerance;
+    ip.max_iterations = al.max_inner_iterations;
+    run.result = SolveInteriorPoint(d->penalized.get(), ip, on_iteration);
+  } else {
+    run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);
+  }
   run.nominal = d->penalized->Objective("nominal");
   run.robust = d->penalized->Objective("robust");
   run.funnel = d->funnel;
@@ -258,11 +267,13 @@ DirtrelRun RunLiftedDirtrel(const Problem& problem, std::shared_ptr<RobotModel> 
 DirtrelRun RunDirtrel(const Problem& problem, std::shared_ptr<RobotModel> robot,
                       TrajectoryVariables* vars, const AugmentedLagrangianOptions& al,
                       const OuterIterationCallback& on_iteration) {
-  const bool quasi_newton = problem.solver.dirtrel_inner_solver == InnerSolver::kQuasiNewton;
-  const Formulation formulation = problem.solver.formulation == Formulation::kAuto
-                                      ? (quasi_newton ? Formulation::kReduced
-                                                      : ChooseFormulation(problem, *robot))
-                                      : problem.solver.formulation;
+  const InnerSolver inner = problem.solver.dirtrel_inner_solver;
+  Formulation formulation = problem.solver.formulation;
+  if (formulation == Formulation::kAuto) {
+    formulation = inner == InnerSolver::kQuasiNewton     ? Formulation::kReduced
+                  : inner == InnerSolver::kInteriorPoint ? Formulation::kLifted
+                                                         : ChooseFormulation(problem, *robot);
+  }
   if (formulation == Formulation::kReduced) {
     return RunReducedDirtrel(problem, robot, vars, al, on_iteration);
   }
@@ -309,6 +320,14 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
     throw InputError(problem.source +
                      ": solver.dirtrel_inner_solver (--inner_solver) quasi_newton needs the "
                      "reduced formulation: set solver.formulation (--formulation) to reduced "
+                     "or auto, or choose another inner solver");
+  }
+  if (problem.method == Method::kDirtrel &&
+      problem.solver.dirtrel_inner_solver == InnerSolver::kInteriorPoint &&
+      problem.solver.formulation == Formulation::kReduced) {
+    throw InputError(problem.source +
+                     ": solver.dirtrel_inner_solver (--inner_solver) interior_point needs the "
+                     "lifted formulation: set solver.formulation (--formulation) to lifted "
                      "or auto, or choose another inner solver");
   }
   TrajectoryVariables vars = options.initial_guess ? *options.initial_guess

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/dynamics/linearization.h"
+#include "solver/error.h"
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
 #include "solver/prepare_problem.h"
@@ -122,6 +123,45 @@ TEST(DirtrelEndToEnd, ProjectedInnerSolverOnThePendulum) {
   EXPECT_NEAR(s.h * (s.N - 1), 2.1495, 5e-5);
   EXPECT_NEAR(s.cost_robust_algorithm1, 1.877, 5e-4);
   ExpectLiftedEqualsReduced(p, s, 1e-6);
+}
+
+// The interior point on the lifted NLP (solver.dirtrel_inner_solver: interior_point) on the
+// paper's pendulum ends at a first-order point: scaled stationarity at most 1e-6 with its own
+// multipliers (the augmented-Lagrangian loop's stop at T = 2.1495 s, l_W = 1.877 has 2.3e-2;
+// docs/benchmarks.md). That point is another local optimum, of lower total cost: T = 2.5621 s,
+// l_W = 1.149, total 3.711 against 4.026. T and l_W to half a unit of the 4th digit; the
+// inputs after the first stay clear of the limit 3 as in the other pendulum tests.
+TEST(DirtrelEndToEnd, InteriorPointOnTheLiftedPendulumEndsAtAFirstOrderPoint) {
+  PreparedProblem p = Prepared("pendulum.yaml", Method::kDirtrel);
+  p.problem.solver.dirtrel_inner_solver = InnerSolver::kInteriorPoint;
+  const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(s.converged) << s.status;
+  EXPECT_EQ(s.formulation, "lifted");
+  EXPECT_EQ(s.inner_solver_stages, std::vector<std::string>{"interior_point"});
+  EXPECT_LE(s.max_violation, 1e-6);
+  EXPECT_LE(s.kkt_stationarity, 1e-6);
+  EXPECT_NEAR(s.h * (s.N - 1), 2.5621, 5e-5);
+  EXPECT_NEAR(s.cost_robust_algorithm1, 1.149, 5e-4);
+  EXPECT_LT(s.cost_total, 3.72);
+  double peak = 0;
+  for (int i = 1; i < s.u.rows(); ++i) peak = std::max(peak, std::abs(s.u(i, 0)));
+  EXPECT_LE(peak, 2.9);
+}
+
+// The interior point solves the lifted NLP only: with the reduced formulation asked for, the
+// solve stops before it starts and says what to change.
+TEST(DirtrelEndToEnd, InteriorPointWithTheReducedFormulationIsAnInputError) {
+  PreparedProblem p = Prepared("pendulum.yaml", Method::kDirtrel);
+  p.problem.solver.dirtrel_inner_solver = InnerSolver::kInteriorPoint;
+  p.problem.solver.formulation = Formulation::kReduced;
+  try {
+    Solve(p.problem, p.robot, SolveOptions(), nullptr);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("interior_point needs the lifted formulation"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Where Ceres' LM stalls (the cart-pole at N = 51: 40 outer iterations, not converged;

@@ -86,5 +86,5 @@ solver:
   dirtrel_initial_rho: 100     # DIRTREL's starting penalty (it starts feasible)
   per_block_penalty: false     # grow rho on every constraint block (false) or only where violated
   analytic_lifted_jacobians: true   # DIRTREL's lifted blocks: hand-derived (true) or autodiff
-  dirtrel_inner_solver: auto   # auto (ceres, switching on a stall) | ceres | projected
+  dirtrel_inner_solver: auto   # auto (ceres, switching on a stall) | ceres | projected | quasi_newton | interior_point
   formulation: auto            # auto (by the cost model) | reduced | lifted (docs/design.md)

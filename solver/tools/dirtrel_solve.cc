@@ -57,7 +57,9 @@ DEFINE_string(inner_solver, "",
               "LM step, those defects held exactly) or auto (ceres, switching to the other one "
               "whenever the outer loop stalls; at most 3 runs) or quasi_newton (the reduced "
               "formulation only: Gauss-Newton on DIRTRAN's terms, damped BFGS on the robust "
-              "terms). Default: the problem file's solver.dirtrel_inner_solver, else auto.");
+              "terms) or interior_point (the lifted formulation only: the interior-point "
+              "method on the lifted NLP instead of the augmented-Lagrangian loop). Default: "
+              "the problem file's solver.dirtrel_inner_solver, else auto.");
 DEFINE_string(formulation, "",
               "DIRTREL's formulation: reduced (DIRTRAN's variables; P, K and S from the "
               "recursions, their Jacobians composed by tangent and adjoint sweeps), lifted (P "

@@ -416,10 +416,14 @@ Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
       s.cost_robust = lifted.robust_cost;
     }
   }
-  // A converged solve whose cost is not a number (overflowing weights) is no answer.
+  // A cost that is not a number (overflowing weights, a funnel that grows without bound) is no
+  // answer, converged or not; more iterations would not help. A stop that was asked for, a
+  // verdict of infeasibility and a failure of the outer loop keep their own status.
   const bool finite_cost = std::isfinite(s.cost_total) &&
                            (!problem.robust.defined || std::isfinite(s.cost_robust));
-  if (s.converged && !finite_cost) {
+  const bool ran_out_or_converged = s.converged || r.status == OuterLoopStatus::kMaxIterations ||
+                                    r.status == OuterLoopStatus::kStalled;
+  if (ran_out_or_converged && !finite_cost) {
     s.converged = false;
     s.status = "failed: non-finite cost";
   }

@@ -170,7 +170,12 @@ TEST(CheckPlugin, NanInXdotIsNamedAndTheAdviceFitsIt) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("Dynamics() gave a non-finite output: f[x] = nan"), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("narrow the sample box with --range"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run it again with a narrower sample box (--range and "
+                          "--disturbance_range)."),
+            std::string::npos)
+      << r.output;
+  // A narrower sample box is a flag, not a rebuild (before: "... --disturbance_range, rebuild").
+  EXPECT_EQ(r.output.find("--disturbance_range, rebuild"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("Fix the derivative named above"), std::string::npos) << r.output;
 }
 

@@ -48,7 +48,10 @@ TEST(DurationBoundResidual, JacobianMatchesCentralDifferences) {
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
 }
 
-std::string WithoutInputBounds(const std::string& problem, const std::string& name) {
+// `problem` without finite input bounds; with `guess` (a duration in seconds), that initial
+// guess instead of the file's own.
+std::string WithoutInputBounds(const std::string& problem, const std::string& name,
+                               double guess = 0.0) {
   std::ifstream in(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/" + problem);
   std::stringstream text;
   text << in.rdbuf();
@@ -58,6 +61,16 @@ std::string WithoutInputBounds(const std::string& problem, const std::string& na
   // Unbounded written out, as in the issue: the same as no input_bounds at all.
   if (at != std::string::npos) {
     yaml.replace(at, yaml.find('\n', at) - at, "  input_bounds: {lower: [-.inf], upper: [.inf]}");
+  }
+  if (guess > 0.0) {
+    // Drop the file's initial_guess section (its key line and its duration line), if any.
+    for (const char* line : {"\ninitial_guess:", "\n  duration:"}) {
+      const size_t at_line = yaml.find(line);
+      if (at_line != std::string::npos) {
+        yaml.erase(at_line + 1, yaml.find('\n', at_line + 1) - at_line);
+      }
+    }
+    yaml += "\ninitial_guess: {duration: " + std::to_string(guess) + "}\n";
   }
   const std::string path = ::testing::TempDir() + "dirtrel_duration_" +
                            std::to_string(getpid()) + "_" + name + ".yaml";
@@ -72,16 +85,19 @@ TEST(DurationBoundResidual, MinimumTimeWithoutInputBoundsReachesTheLowerBound) {
   const struct {
     const char* problem;
     double min_duration;
-    const char* guess;
-  } cases[] = {{"pendulum.yaml", 1.0, "duration: 2.5"},
-               {"double_integrator.yaml", 0.5, nullptr}};
+    double guess;  // 0: the file's own initial guess
+  } cases[] = {{"pendulum.yaml", 1.0, 0.0},
+               {"pendulum.yaml", 1.0, 3.9},  // T_max = 4
+               {"double_integrator.yaml", 0.5, 0.0},
+               {"double_integrator.yaml", 0.5, 4.9}};  // T_max = 5
   for (const auto& c : cases) {
-    SCOPED_TRACE(c.problem);
-    const std::string out = ::testing::TempDir() + "dirtrel_duration_out_" +
-                            std::to_string(getpid()) + "_" + c.problem;
-    const testing::RunResult r = testing::RunCommand(
-        testing::Tool("dirtrel_solve") + " --problem=" + WithoutInputBounds(c.problem, "a") +
-        " --noplot --out=" + out + " 2>&1");
+    SCOPED_TRACE(std::string(c.problem) + ", guess " + std::to_string(c.guess));
+    const std::string tag = std::to_string(getpid()) + "_" + std::to_string(int(c.guess * 10));
+    const std::string out = ::testing::TempDir() + "dirtrel_duration_out_" + tag + "_" + c.problem;
+    const testing::RunResult r =
+        testing::RunCommand(testing::Tool("dirtrel_solve") +
+                            " --problem=" + WithoutInputBounds(c.problem, tag, c.guess) +
+                            " --noplot --out=" + out + " 2>&1");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const Solution s = ReadSolutionJson(out + "/solution.json");
     // The time-step bound holds to the solver's constraint tolerance 1e-6 (in seconds of T).

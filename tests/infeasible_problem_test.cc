@@ -62,6 +62,10 @@ TEST_P(InfeasibleProblem, EndsWithExitCode4AndNamesTheUnmetConstraints) {
       << r.output;
   EXPECT_NE(r.output.find(c.unmet), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("raise\n  --max_iterations"), std::string::npos) << r.output;
+  // The plugin's derivatives agree here, so the advice is about the problem itself.
+  EXPECT_NE(r.output.find("Check that x0, the goal, the bounds and the obstacles"),
+            std::string::npos)
+      << r.output;
   const Solution s = ReadSolutionJson(out + "/solution.json");
   EXPECT_EQ(s.status, "infeasible");
   EXPECT_FALSE(s.converged);
@@ -88,6 +92,9 @@ INSTANTIATE_TEST_SUITE_P(
         // The obstacle contains x0 = (0, 0).
         InfeasibleCase{"obstacle_at_x0", "obstacle.yaml", "center: [1.0, 0.05]",
                        "center: [0.0, 0.0]", "obstacle 0, knot 0"},
+        // The obstacle contains the goal (2, 0), at the last of the 41 knots.
+        InfeasibleCase{"obstacle_at_goal", "obstacle.yaml", "center: [1.0, 0.05]",
+                       "center: [2.0, 0.0]", "obstacle 0, knot 40"},
         // The goal (position 1) lies outside the state bounds (position <= 0.5).
         InfeasibleCase{"goal_outside_bounds", "double_integrator.yaml",
                        "input_bounds: {lower: [-1], upper: [1]}",

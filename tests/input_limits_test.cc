@@ -140,6 +140,23 @@ TEST(InputLimits, DisturbanceSetsOutsideTheConditioningRuleAreRejected) {
       RunTool("dirtrel_solve", "--problem=" + PendulumWith("d_tiny", "D: [[0.04]]", "D: [[1e-300]]") +
                                " --method=dirtrel --noplot --out=" + TempPath("d_tiny"));
   ExpectBadInput(tiny, "field 'robust.D': has the eigenvalue 1e-300, below the floor of 1e-12");
+  // Each eigenvalue above the floor, but lambda_max / lambda_min = 1e13 > 1e12 (two channels).
+  const std::string ill = TempPath("d_ill.yaml");
+  WriteAll(ill,
+           "robot: linear\n"
+           "parameters: {nw: 2, \"G[1,1]\": 1}\n"
+           "knots: 11\n"
+           "time: {min: 0.5, max: 5.0}\n"
+           "x0: [0, 0]\n"
+           "goal: [1, 0]\n"
+           "constraints: {input_bounds: {lower: [-1], upper: [1]}}\n"
+           "costs: {minimum_time: 1.0}\n"
+           "lqr: {Q: {diag: [1, 1]}, R: [[1]], QN: {diag: [1, 1]}}\n"
+           "robust: {D: {diag: [1000, 1e-10]}}\n");
+  ExpectBadInput(RunTool("dirtrel_solve", "--problem=" + ill + " --method=dirtrel --noplot --out=" +
+                                              TempPath("d_ill")),
+                 "field 'robust.D': has eigenvalues from 1e-10 to 1000, a ratio of 1e+13 above the "
+                 "limit of 1e+12");
 }
 
 // Before: "basic_filebuf::underflow" and exit 1 for a directory; /dev/zero grew memory

@@ -123,6 +123,19 @@ TEST(OutputDirectory, DirtrelSolveRefusesAnOutputDirectoryInUseBeforeSolving) {
   EXPECT_EQ(r.output.find("outer  phase"), std::string::npos) << "it solved first:\n" << r.output;
 }
 
+// An --out that cannot be written (here below a regular file, which holds for root too) is
+// exit code 2 before the solve (before: checked only after it).
+TEST(OutputDirectory, DirtrelSolveRefusesAnUnwritableOutputDirectoryBeforeSolving) {
+  const std::string file = FreshDir("plain_file");
+  Write(file, "not a directory");
+  const testing::RunResult r = testing::RunCommand(
+      testing::Tool("dirtrel_solve") + " --problem=" + DIRTREL_SOURCE_DIR +
+      "/data/problems/pendulum.yaml --method=dirtrel --noplot --out=" + file + "/out 2>&1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file + "/out: cannot create directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("outer  phase"), std::string::npos) << "it solved first:\n" << r.output;
+}
+
 TEST(OutputDirectory, DirtrelSolveWritesAConsistentSetThatSimulateAccepts) {
   const std::string dir = FreshDir("cli_set");
   const std::string pendulum = std::string(DIRTREL_SOURCE_DIR) + "/data/problems/pendulum.yaml";

@@ -97,6 +97,26 @@ TEST(StallDerivativeCheck, StalledSolveWarnsAndRecordsIt) {
   EXPECT_NEAR(s.derivative_check.worst_ratio, 2e6, 1e3);
 }
 
+// The same stall ends with status infeasible; its advice on stdout points at the plugin, not at
+// x0, the goal, the bounds and the obstacles (before: that advice alone, for a feasible problem).
+TEST(StallDerivativeCheck, InfeasibleVerdictWithWrongDerivativesPointsAtThePlugin) {
+  const std::string out = ::testing::TempDir() + "dirtrel_stall_infeasible_advice";
+  const testing::RunResult stdout_only = testing::RunCommand(
+      testing::Tool("dirtrel_solve") + " --problem=" + DIRTREL_SOURCE_DIR +
+      "/tests/data/problems/wrong_jacobian_stall.yaml --plugin_dir=" + DIRTREL_TEST_PLUGIN_DIR +
+      " --noplot --out=" + out + " 2>/dev/null");
+  EXPECT_EQ(stdout_only.exit_code, 4) << stdout_only.output;
+  EXPECT_NE(stdout_only.output.find("infeasible: the constraints cannot be met"), std::string::npos)
+      << stdout_only.output;
+  EXPECT_NE(stdout_only.output.find("The robot plugin's derivatives disagree with its dynamics"),
+            std::string::npos)
+      << stdout_only.output;
+  EXPECT_NE(stdout_only.output.find("Fix the\n  plugin first"), std::string::npos)
+      << stdout_only.output;
+  EXPECT_EQ(stdout_only.output.find("Check that x0, the goal"), std::string::npos)
+      << stdout_only.output;
+}
+
 // A stall with right derivatives (a NaN region, tests/failed_evaluations_test.cc) says they
 // agree, on stdout, and warns about nothing.
 TEST(StallDerivativeCheck, StallWithRightDerivativesSaysTheyAgree) {

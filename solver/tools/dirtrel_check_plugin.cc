@@ -180,18 +180,22 @@ int CheckOne(const std::string& path, const CheckSettings& settings) {
                                   !report.output_jacobian_ok() || !report.output_hessian_ok();
   std::string advice;
   if (structure > 0) {
-    advice = "Fix the dimensions and names reported above (kNx, kNu, kNw, kNq and the name lists)";
+    advice =
+        "Fix the dimensions and names reported above (kNx, kNu, kNw, kNq and the name "
+        "lists), rebuild, and run this check again";
   } else if (evaluation > 0 && !derivatives_failed) {
-    advice = "Fix Dynamics() where it returns false or NaN/inf (the points above), or, if those "
-             "points lie outside where the robot is used, narrow the sample box with --range and "
-             "--disturbance_range";
+    // Narrowing the sample box needs no rebuild.
+    advice =
+        "Fix Dynamics() where it returns false or NaN/inf (the points above), rebuild, and "
+        "run this check again; or, if those points lie outside where the robot is used, run "
+        "it again with a narrower sample box (--range and --disturbance_range)";
   } else {
     advice = "Fix the derivative named above (or delete the analytic Jacobian/Hessian and let "
              "the SDK derive it with Jets)";
     if (evaluation > 0) advice += ", and Dynamics() where it returns false or NaN/inf (above)";
+    advice += ", rebuild, and run this check again";
   }
-  std::printf("FAIL: %s (%s). %s, rebuild, and run this check again.\n\n", r.Name().c_str(),
-              path.c_str(), advice.c_str());
+  std::printf("FAIL: %s (%s). %s.\n\n", r.Name().c_str(), path.c_str(), advice.c_str());
   return kExitFail;
 }
 

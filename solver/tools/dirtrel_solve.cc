@@ -314,9 +314,37 @@ void PrintInfeasible(const dirtrel::Solution& s, const std::string& json) {
     std::printf("    ... and %zu more (unmet_constraints in %s)\n",
                 s.unmet_constraints.size() - kListed, json.c_str());
   }
+  if (s.derivative_check.ran && !s.derivative_check.agree) {
+    // A wrong Jacobian stalls a feasible problem in the same way (tests/data/problems/
+    // wrong_jacobian_stall.yaml): the likelier cause, so the advice about the problem waits.
+    std::printf(
+        "  The robot plugin's derivatives disagree with its dynamics (the warning on stderr):\n"
+        "  a wrong derivative stalls the solver, so a feasible problem can end here. Fix the\n"
+        "  plugin first (dirtrel_check_plugin on its file), then solve again.\n");
+    return;
+  }
   std::printf("  Check that x0, the goal, the bounds and the obstacles are consistent (an obstacle\n"
               "  must not contain x0 or the goal; the goal must lie inside the state bounds; the\n"
               "  input bounds must allow the motion), or widen time.max.\n");
+}
+
+// After status "failed: non-finite cost": which part of the cost is not finite, and what to
+// change (more iterations would not help).
+void PrintNonFiniteCost(const dirtrel::Problem& problem, const dirtrel::Solution& s,
+                        const std::string& json) {
+  std::printf("failed: the cost is not finite (total %g, nominal %g", s.cost_total, s.cost_nominal);
+  if (problem.robust.defined) std::printf(", robust l_W %g", s.cost_robust);
+  std::printf("): %s holds no answer\n", json.c_str());
+  if (std::isfinite(s.cost_nominal)) {
+    std::printf(
+        "  l_W overflows: the funnel grows without bound where the TVLQR closed loop is\n"
+        "  unstable. Give lqr.Q and lqr.QN that stabilise it, shrink robust.D, or rescale\n"
+        "  the units.\n");
+  } else {
+    std::printf(
+        "  The nominal cost overflows along this trajectory: rescale the cost weights or\n"
+        "  the units.\n");
+  }
 }
 
 int Run(const CommandLine& c) {
@@ -405,6 +433,7 @@ int Run(const CommandLine& c) {
   if (!s.converged && (s.status == "max_iterations" || s.status == "stalled")) {
     PrintNotConvergedHint(problem, s, json);
   }
+  if (s.status == "failed: non-finite cost") PrintNonFiniteCost(problem, s, json);
   const bool infeasible = s.status == "infeasible";
   if (infeasible) PrintInfeasible(s, json);
   PrintDerivativeCheck(s, json);

@@ -311,25 +311,31 @@ void EvaluateFeedbackAndFunnel(const Problem& problem, const RobotModel& robot,
   }
 }
 
+namespace {
+
+// DIRTREL's inner solvers that run in one formulation only (quasi_newton: reduced;
+// interior_point: lifted), asked for with the other: an input error that says what to set.
+void CheckInnerSolverFitsFormulation(const Problem& problem) {
+  if (problem.method != Method::kDirtrel) return;
+  const InnerSolver inner = problem.solver.dirtrel_inner_solver;
+  if (inner != InnerSolver::kQuasiNewton && inner != InnerSolver::kInteriorPoint) return;
+  const Formulation needed =
+      inner == InnerSolver::kQuasiNewton ? Formulation::kReduced : Formulation::kLifted;
+  if (problem.solver.formulation == needed || problem.solver.formulation == Formulation::kAuto) {
+    return;
+  }
+  throw InputError(problem.source + ": solver.dirtrel_inner_solver (--inner_solver) " +
+                   ToString(inner) + " needs the " + ToString(needed) +
+                   " formulation: set solver.formulation (--formulation) to " + ToString(needed) +
+                   " or auto, or choose another inner solver");
+}
+
+}  // namespace
+
 Solution Solve(const Problem& problem, std::shared_ptr<RobotModel> robot,
                const SolveOptions& options, const OuterIterationCallback& on_iteration) {
   const auto start = std::chrono::steady_clock::now();
-  if (problem.method == Method::kDirtrel &&
-      problem.solver.dirtrel_inner_solver == InnerSolver::kQuasiNewton &&
-      problem.solver.formulation == Formulation::kLifted) {
-    throw InputError(problem.source +
-                     ": solver.dirtrel_inner_solver (--inner_solver) quasi_newton needs the "
-                     "reduced formulation: set solver.formulation (--formulation) to reduced "
-                     "or auto, or choose another inner solver");
-  }
-  if (problem.method == Method::kDirtrel &&
-      problem.solver.dirtrel_inner_solver == InnerSolver::kInteriorPoint &&
-      problem.solver.formulation == Formulation::kReduced) {
-    throw InputError(problem.source +
-                     ": solver.dirtrel_inner_solver (--inner_solver) interior_point needs the "
-                     "lifted formulation: set solver.formulation (--formulation) to lifted "
-                     "or auto, or choose another inner solver");
-  }
+  CheckInnerSolverFitsFormulation(problem);
   TrajectoryVariables vars = options.initial_guess ? *options.initial_guess
                                                    : LinearInitialGuess(problem, *robot);
   CheckDynamicsFinite(problem, *robot, vars,

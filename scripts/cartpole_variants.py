@@ -7,7 +7,8 @@ Each variant is data/problems/cartpole.yaml with the edits listed in VARIANTS (e
 replacements, checked) and/or extra dirtrel_solve flags. For each, DIRTRAN and DIRTREL are
 solved from the default start (DIRTREL warm-started from its own DIRTRAN solve) and both plans
 are swept over the Coulomb friction mu = 0 .. 0.5 step 0.001 in one dirtrel_simulate run. The
-success criterion is the simulator's default, the same for every variant.
+success criterion is cartpole.yaml's `simulation` section (the pole's angle and rate), the same for
+every variant.
 """
 import argparse
 import os

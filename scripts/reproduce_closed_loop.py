@@ -10,9 +10,9 @@ Usage: scripts/reproduce_closed_loop.py [--build build] [--out out/reproduce] [-
    - pendulum DIRTREL: 25 runs with m uniform in [0.8, 1.2] against its funnel (Fig. 2).
 3. Writes the plots and the table under out/reproduce/ and prints the table.
 
-The success criterion is the simulator's default, fixed before any sweep and the same for both
-methods: at the final time the pendulum (pole) angle within 0.1 rad of the goal (modulo 2 pi)
-and its rate within 1 rad/s. Exit code 0 when everything ran (whatever the numbers), 1 when a
+The success criterion is the problem files' `simulation` section, fixed before any sweep and
+the same for both methods: at the final time the pendulum (pole) angle within 0.1 rad of the
+goal (modulo 2 pi) and its rate within 1 rad/s, the cart not judged. Exit code 0 when everything ran (whatever the numbers), 1 when a
 tool failed.
 """
 import argparse

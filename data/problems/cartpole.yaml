@@ -50,3 +50,10 @@ robust:
   QNl: {diag: [100, 100, 100, 100]}
   rule: paper
   weight: 1.0
+
+# dirtrel_simulate's verdict (docs/problem_files.md, "Closed-loop verdict"): the swing-up
+# criterion of the paper's reproduction (docs/results.md), the pole's angle and rate only; the
+# cart's position and speed are not judged (.inf). The default would judge all four within 0.1.
+simulation:
+  goal_tolerance: [.inf, 0.1, .inf, 1.0]   # m, rad, m/s, rad/s
+  angle_states: [1]                        # theta, compared modulo 2 pi

@@ -88,3 +88,12 @@ solver:
   analytic_lifted_jacobians: true   # DIRTREL's lifted blocks: hand-derived (true) or autodiff
   dirtrel_inner_solver: auto   # auto (ceres, switching on a stall) | ceres | projected
   formulation: auto            # auto (by the cost model) | reduced | lifted (docs/design.md)
+
+# dirtrel_simulate's verdict on a closed-loop run (docs/problem_files.md, "Closed-loop
+# verdict"): the final state within goal_tolerance[j] of goal[j], the angle_states modulo 2 pi
+# (.inf: not judged); the path is checked against the constraints above on every substep.
+# Without this section every state gets the default 0.1. Here the swing-up criterion of the
+# paper's reproduction (docs/results.md): |wrap(theta - pi)| <= 0.1 rad, |thetadot| <= 1 rad/s.
+simulation:
+  goal_tolerance: [0.1, 1.0]   # rad, rad/s (default 0.1 each)
+  angle_states: [0]            # theta, compared modulo 2 pi (default none)

@@ -168,10 +168,12 @@ struct SolverSettings : OuterLoopSettings {
 
 // How dirtrel_simulate judges a closed-loop run of this problem's plan (the `simulation`
 // section): the final state within goal_tolerance[j] of goal[j] for every state j (.inf: not
-// judged), angle_states compared modulo 2 pi. Not defined: the simulator's own default.
+// judged), angle_states compared modulo 2 pi. Not defined, or goal_tolerance left out: the
+// default tolerance in every state (kDefaultGoalTolerance, solver/simulation/
+// success_criterion.h; docs/problem_files.md, "Closed-loop verdict").
 struct SimulationSpec {
   bool defined = false;
-  Eigen::VectorXd goal_tolerance;  // nx, state units
+  Eigen::VectorXd goal_tolerance;  // nx, state units; empty: the default
   std::vector<int> angle_states;
 };
 

@@ -530,12 +530,12 @@ class ProblemChecker {
   void CheckSimulation() const {
     const SimulationSpec& sim = problem_.simulation;
     if (!sim.defined) return;
-    if (sim.goal_tolerance.size() != nx_) {
+    if (sim.goal_tolerance.size() > 0 && sim.goal_tolerance.size() != nx_) {
       Fail("simulation.goal_tolerance",
            "has " + Entries(sim.goal_tolerance.size()) + ", but " + Describe(StateSpace()) +
                "; give one tolerance per state (.inf where a state is not judged)");
     }
-    for (int j = 0; j < nx_; ++j) {
+    for (int j = 0; j < static_cast<int>(sim.goal_tolerance.size()); ++j) {
       if (!(sim.goal_tolerance[j] > 0.0)) {
         Fail("simulation.goal_tolerance", EntryName(StateSpace(), j) + " is " +
                                               Num(sim.goal_tolerance[j]) +

@@ -735,5 +735,17 @@ TEST(ProblemFileTest, SimulationSectionGivesThePerStateVerdict) {
   }
 }
 
+// A section may name the angle states alone: goal_tolerance left out is the default in every
+// state (filled by dirtrel_simulate, docs/problem_files.md, "Closed-loop verdict").
+TEST(ProblemFileTest, SimulationSectionMayLeaveTheToleranceOut) {
+  const ProblemFile file =
+      ParseProblemYaml(std::string(kMinimal) + "simulation: {angle_states: [0]}\n", "inline.yaml");
+  ASSERT_TRUE(file.problem.simulation.defined);
+  EXPECT_EQ(file.problem.simulation.goal_tolerance.size(), 0);
+  EXPECT_EQ(file.problem.simulation.angle_states, std::vector<int>{0});
+  EXPECT_NO_THROW(
+      ParseAndValidatePendulum(std::string(kMinimal) + "simulation: {angle_states: [0]}\n"));
+}
+
 }  // namespace
 }  // namespace dirtrel

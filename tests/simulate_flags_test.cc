@@ -54,6 +54,18 @@ TEST(SimulateFlags, EachFlagGoesThroughItsParser) {
   EXPECT_EQ(o.goal[0], M_PI);
 }
 
+// --angle_tolerance or --rate_tolerance given, even at its default value, asks for the swing-up
+// criterion (simulation_case.h); neither given leaves the problem's per-state verdict.
+TEST(SimulateFlags, AToleranceFlagGivenAsksForTheSwingUpCriterion) {
+  SimulateFlags f = Flags();
+  EXPECT_FALSE(ParseSimulateFlags(f).swing_up_tolerance_given);
+  f.rate_tolerance_given = true;
+  EXPECT_TRUE(ParseSimulateFlags(f).swing_up_tolerance_given);
+  f.rate_tolerance_given = false;
+  f.angle_tolerance_given = true;
+  EXPECT_TRUE(ParseSimulateFlags(f).swing_up_tolerance_given);
+}
+
 TEST(SimulateFlags, CountsAndTolerancesOutOfRangeNameTheFlag) {
   SimulateFlags f = Flags();
   f.substeps = 0;

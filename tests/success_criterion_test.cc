@@ -1,6 +1,7 @@
-// The closed-loop verdict (solver/simulation/success_criterion.h): the default criterion comes
+// The closed-loop verdict (solver/simulation/success_criterion.h): the swing-up criterion comes
 // from the state names, angles are compared modulo 2 pi, and both a success and each kind of
-// failure (angle, rate, divergence) are reported with the errors.
+// failure (angle, rate, divergence) are reported with the errors; the per-state mode (the
+// default) judges each state against its own tolerance.
 #include "solver/simulation/success_criterion.h"
 
 #include <gtest/gtest.h>
@@ -22,20 +23,20 @@ Eigen::VectorXd Vec(std::initializer_list<double> v) {
   return out;
 }
 
-TEST(SuccessCriterionTest, DefaultFromTheStateNames) {
-  const SuccessCriterion pendulum = DefaultSuccessCriterion({"theta", "thetadot"});
+TEST(SuccessCriterionTest, SwingUpFromTheStateNames) {
+  const SuccessCriterion pendulum = SwingUpCriterion({"theta", "thetadot"});
   EXPECT_EQ(pendulum.angle_states, std::vector<int>{0});
   EXPECT_EQ(pendulum.rate_states, std::vector<int>{1});
   EXPECT_EQ(pendulum.angle_tolerance, 0.1);
   EXPECT_EQ(pendulum.rate_tolerance, 1.0);
-  const SuccessCriterion cartpole = DefaultSuccessCriterion({"x", "theta", "xdot", "thetadot"});
+  const SuccessCriterion cartpole = SwingUpCriterion({"x", "theta", "xdot", "thetadot"});
   EXPECT_EQ(cartpole.angle_states, std::vector<int>{1});
   EXPECT_EQ(cartpole.rate_states, std::vector<int>{3});
-  EXPECT_THROW(DefaultSuccessCriterion({"x0", "x1"}), InputError);
+  EXPECT_THROW(SwingUpCriterion({"x0", "x1"}), InputError);
 }
 
 TEST(SuccessCriterionTest, SuccessAndFailure) {
-  const SuccessCriterion c = DefaultSuccessCriterion({"x", "theta", "xdot", "thetadot"});
+  const SuccessCriterion c = SwingUpCriterion({"x", "theta", "xdot", "thetadot"});
   const Eigen::VectorXd goal = Vec({0, M_PI, 0, 0});
   // The cart's position and speed are not judged.
   const Verdict ok = Judge(c, Vec({0.7, M_PI - 0.05, 3.0, 0.5}), goal);
@@ -50,7 +51,7 @@ TEST(SuccessCriterionTest, SuccessAndFailure) {
 }
 
 TEST(SuccessCriterionTest, AnglesWrapAround) {
-  const SuccessCriterion c = DefaultSuccessCriterion({"theta", "thetadot"});
+  const SuccessCriterion c = SwingUpCriterion({"theta", "thetadot"});
   const Eigen::VectorXd goal = Vec({M_PI, 0});
   const Verdict up = Judge(c, Vec({M_PI + 2 * M_PI, 0}), goal);
   EXPECT_TRUE(up.success) << "pi + 2 pi is the goal pi";
@@ -67,7 +68,7 @@ TEST(SuccessCriterionTest, AnglesWrapAround) {
 }
 
 TEST(SuccessCriterionTest, RateLimit) {
-  const SuccessCriterion c = DefaultSuccessCriterion({"theta", "thetadot"});
+  const SuccessCriterion c = SwingUpCriterion({"theta", "thetadot"});
   const Eigen::VectorXd goal = Vec({M_PI, 0});
   EXPECT_TRUE(Judge(c, Vec({M_PI, 0.99}), goal).success);
   EXPECT_TRUE(Judge(c, Vec({M_PI, -1.0}), goal).success) << "the limit itself is inside";
@@ -82,7 +83,7 @@ TEST(SuccessCriterionTest, RateLimit) {
 }
 
 TEST(SuccessCriterionTest, DivergedRunsFail) {
-  const SuccessCriterion c = DefaultSuccessCriterion({"theta", "thetadot"});
+  const SuccessCriterion c = SwingUpCriterion({"theta", "thetadot"});
   const Eigen::VectorXd goal = Vec({M_PI, 0});
   EXPECT_FALSE(Judge(c, Vec({std::numeric_limits<double>::quiet_NaN(), 0}), goal).success);
   const Verdict diverged = Judge(c, Vec({M_PI, 0}), goal, /*diverged=*/true);
@@ -126,6 +127,13 @@ TEST(SuccessCriterionTest, PerStateToleranceFromTheProblem) {
   EXPECT_THROW(Judge(c, goal, goal), InputError) << "nothing judged";
   c.goal_tolerance = Vec({0.1, 0.1});
   EXPECT_THROW(Judge(c, goal, goal), InputError) << "one tolerance per state";
+}
+
+// The default goal tolerance: 0.1 in every state (DefaultGoalTolerance).
+TEST(SuccessCriterionTest, DefaultGoalToleranceInEveryState) {
+  ASSERT_EQ(DefaultGoalTolerance(4).size(), 4);
+  EXPECT_EQ(DefaultGoalTolerance(4).maxCoeff(), kDefaultGoalTolerance);
+  EXPECT_EQ(DefaultGoalTolerance(4).minCoeff(), 0.1);
 }
 
 }  // namespace

@@ -579,15 +579,18 @@ void ParseRobust(Reader* reader, const YAML::Node& node, Problem* problem) {
   }
 }
 
-// simulation: {goal_tolerance: [0.1, 1.0], angle_states: [0]} (SimulationSpec).
+// simulation: {goal_tolerance: [0.1, 1.0], angle_states: [0]} (SimulationSpec); either key may
+// be left out.
 void ParseSimulation(Reader* reader, const YAML::Node& node, SimulationSpec* spec) {
   Section section(reader, node, "simulation", {"goal_tolerance", "angle_states"},
                   "{goal_tolerance: [0.1, 1.0], angle_states: [0]}");
   spec->defined = true;
-  spec->goal_tolerance =
-      reader->Vector(section.Require("goal_tolerance",
-                                     "goal_tolerance: [0.1, 1.0] (one per state, .inf: not judged)"),
-                     section.Field("goal_tolerance"));
+  // Without goal_tolerance every state gets the default (kDefaultGoalTolerance,
+  // solver/simulation/success_criterion.h), and the section only names the angle states.
+  if (section.Has("goal_tolerance")) {
+    spec->goal_tolerance =
+        reader->Vector(section.Get("goal_tolerance"), section.Field("goal_tolerance"));
+  }
   if (section.Has("angle_states")) {
     const Eigen::VectorXd v =
         reader->Vector(section.Get("angle_states"), section.Field("angle_states"));

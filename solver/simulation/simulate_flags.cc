@@ -85,6 +85,7 @@ SimulateOptions ParseSimulateFlags(const SimulateFlags& f) {
   o.out = f.out;
   o.angle_tolerance = f.angle_tolerance;
   o.rate_tolerance = f.rate_tolerance;
+  o.swing_up_tolerance_given = f.angle_tolerance_given || f.rate_tolerance_given;
   o.angle_state = f.angle_state;
   o.rate_state = f.rate_state;
   o.plugin_dir = f.plugin_dir;

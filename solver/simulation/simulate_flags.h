@@ -36,6 +36,9 @@ struct SimulateFlags {
   std::string out = "out/simulate";
   double angle_tolerance = SimulateOptions().angle_tolerance;
   double rate_tolerance = SimulateOptions().rate_tolerance;
+  // Whether --angle_tolerance / --rate_tolerance were given (at any value): they ask for the
+  // swing-up criterion.
+  bool angle_tolerance_given = false, rate_tolerance_given = false;
   std::string angle_state, rate_state, plugin_dir, robot_path;
   bool plot = true;
 };

@@ -40,10 +40,14 @@ struct SimulateOptions {
   SampleSpec sample;             // the parameter drawn per sample
   bool compare = false;          // compare.png: the plans and closed loops overlaid
   std::string out;               // the output directory (created if missing)
-  double angle_tolerance = 0.1;  // rad, success criterion
+  // The swing-up success criterion (success_criterion.h), used when angle_state or rate_state
+  // is not empty or swing_up_tolerance_given; otherwise the verdict is per state, from the
+  // problem's `simulation` section or the default goal tolerance.
+  double angle_tolerance = 0.1;  // rad
   double rate_tolerance = 1.0;   // state units / s
+  bool swing_up_tolerance_given = false;  // --angle_tolerance or --rate_tolerance was given
   // States judged as angles / rates: names or indices, comma-separated, "none", or "" (the
-  // states named theta / thetadot, or the problem's `simulation` section).
+  // state named theta / thetadot).
   std::string angle_state, rate_state;
   std::string plugin_dir;  // colon-separated, searched first
   std::string robot_path;  // non-empty: this plugin file instead of the plan's robot

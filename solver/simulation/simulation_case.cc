@@ -114,26 +114,42 @@ std::vector<SimulationCase> LoadSimulationCases(const SimulationSettings& settin
       throw InputError("the goal has " + std::to_string(c.goal.size()) + " entries; " + c.path +
                        " has nx = " + std::to_string(c.plan.nx));
     }
-    const bool states_flagged = !o.angle_state.empty() || !o.rate_state.empty();
-    if (settings.simulation.defined && !states_flagged) {
-      // The problem says how to judge: every state against its tolerance.
-      c.criterion.goal_tolerance = settings.simulation.goal_tolerance;
-      c.criterion.angle_states = settings.simulation.angle_states;
-    } else {
+    const bool swing_up =
+        !o.angle_state.empty() || !o.rate_state.empty() || o.swing_up_tolerance_given;
+    if (swing_up) {
+      // The swing-up criterion the flags ask for (the other of the two defaults to the state
+      // named theta / thetadot, if any).
       c.criterion.angle_states =
           ParseStates(o.angle_state, "angle_state", "theta", c.plan.state_names);
       c.criterion.rate_states =
           ParseStates(o.rate_state, "rate_state", "thetadot", c.plan.state_names);
+      c.criterion_source = "swing-up flags";
+      if (c.criterion.angle_states.empty() && c.criterion.rate_states.empty()) {
+        throw InputError(c.path +
+                         ": the swing-up criterion (--angle_state, --rate_state, "
+                         "--angle_tolerance, --rate_tolerance) judges no state of robot '" +
+                         c.plan.robot + "' (states " + Join(c.plan.state_names) +
+                         "; none named theta / thetadot, or both flags none); name them with "
+                         "--angle_state and --rate_state, or drop these flags for the "
+                         "problem's per-state verdict (docs/problem_files.md, \"Closed-loop "
+                         "verdict\")");
+      }
+    } else {
+      // The problem says how to judge: every state against its tolerance, from the
+      // `simulation` section or the default.
+      c.criterion.goal_tolerance = settings.simulation.goal_tolerance;
+      c.criterion.angle_states = settings.simulation.angle_states;
+      const std::string where = o.problem.empty() ? std::string("no --problem") : o.problem;
+      if (c.criterion.goal_tolerance.size() == 0) {
+        c.criterion.goal_tolerance = DefaultGoalTolerance(c.plan.nx);
+        c.criterion_source = where + ": the default goal tolerance " +
+                             FormatValue(kDefaultGoalTolerance) + " per state";
+      } else {
+        c.criterion_source = where + ", simulation.goal_tolerance";
+      }
     }
     c.criterion.angle_tolerance = o.angle_tolerance;
     c.criterion.rate_tolerance = o.rate_tolerance;
-    if (c.criterion.goal_tolerance.size() == 0 && c.criterion.angle_states.empty() &&
-        c.criterion.rate_states.empty()) {
-      throw InputError(c.path + ": robot '" + c.plan.robot +
-                       "' has no states named theta / thetadot; say which states decide success "
-                       "with --angle_state and --rate_state, or give the problem a section "
-                       "simulation: {goal_tolerance: [one per state]}");
-    }
     CheckCriterion(c.criterion, c.plan.nx);
     cases.push_back(std::move(c));
   }
@@ -182,7 +198,7 @@ std::string CriterionText(const SimulationCase& c, const SimulationSettings& set
               FormatValue(c.goal[j], "%.4g") + (angle ? ")" : "") +
               "| <= " + FormatValue(c.criterion.goal_tolerance[j]);
     }
-    return text + " at T (" + settings.options.problem + ", simulation.goal_tolerance)";
+    return text + " at T (" + c.criterion_source + ")";
   }
   for (int a : c.criterion.angle_states) {
     text += (text.empty() ? "" : ", ") + std::string("|wrap(") + names[a] + " - " +

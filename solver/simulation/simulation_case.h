@@ -42,7 +42,7 @@ struct SimulationSettings {
   bool check_path = false;
   PathConstraints path;
   // The problem's `simulation` section: the per-state verdict (unless angle_state or
-  // rate_state is given).
+  // rate_state is given). Not defined, or without goal_tolerance: DefaultGoalTolerance.
   SimulationSpec simulation;
 };
 
@@ -58,11 +58,14 @@ struct SimulationCase {
   std::unique_ptr<ClosedLoopSimulator> simulator;
   Eigen::VectorXd goal;
   SuccessCriterion criterion;
+  std::string criterion_source;  // where the criterion came from, for CriterionText
 };
 
 // Loads every options.solutions file, its robot plugin and simulator, its goal and success
-// criterion. Labels are unique (a repeated one gets "_<k>"). @throws InputError or PluginError
-// for an unreadable solution, a robot mismatch, a goal of the wrong size, unknown states.
+// criterion (the swing-up one with options.angle_state / rate_state; otherwise per state, from
+// the problem's `simulation` section or DefaultGoalTolerance). Labels are unique (a repeated one
+// gets "_<k>"). @throws InputError or PluginError for an unreadable solution, a robot mismatch, a
+// goal of the wrong size, unknown states.
 std::vector<SimulationCase> LoadSimulationCases(const SimulationSettings& settings);
 
 // A run's outcome.
@@ -79,7 +82,8 @@ struct SimulationTrial {
 SimulationTrial RunTrial(const SimulationCase& c, const SimulationSettings& settings,
                          const ParameterAssignments& extra, std::uint64_t seed);
 
-// The success criterion in words: "|wrap(theta - 3.142)| <= 0.1 rad, |thetadot - 0| <= 1 at T".
+// The success criterion in words: "|wrap(theta - 3.142)| <= 0.1 rad, |thetadot - 0| <= 1 at T"
+// (swing-up), "|x - 0| <= 0.1, ... at T (<problem>: the default goal tolerance 0.1 per state)".
 std::string CriterionText(const SimulationCase& c, const SimulationSettings& settings);
 
 // "<label>: SUCCESS (final angle error ..., rate error ...; <reason>)".

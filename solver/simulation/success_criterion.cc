@@ -27,7 +27,11 @@ int FindState(const std::vector<std::string>& state_names, const std::string& na
   return -1;
 }
 
-SuccessCriterion DefaultSuccessCriterion(const std::vector<std::string>& state_names) {
+Eigen::VectorXd DefaultGoalTolerance(int nx) {
+  return Eigen::VectorXd::Constant(nx, kDefaultGoalTolerance);
+}
+
+SuccessCriterion SwingUpCriterion(const std::vector<std::string>& state_names) {
   const int angle = FindState(state_names, "theta");
   const int rate = FindState(state_names, "thetadot");
   if (angle < 0 || rate < 0) {

@@ -52,15 +52,17 @@ DEFINE_string(sample_parameter, "",
 DEFINE_bool(compare, false, "Write compare.png: the plans (and their closed loops) overlaid.");
 DEFINE_string(out, "out/simulate", "Output directory.");
 DEFINE_double(angle_tolerance, dirtrel::SimulateFlags().angle_tolerance,
-              "Success: |wrap(angle(T) - goal)| <= this (rad).");
+              "Swing-up success: |wrap(angle(T) - goal)| <= this (rad). This flag or any of "
+              "the next three replaces the default verdict (every state within the problem's "
+              "simulation.goal_tolerance, default 0.1) by the swing-up criterion.");
 DEFINE_double(rate_tolerance, dirtrel::SimulateFlags().rate_tolerance,
-              "Success: |rate(T) - goal| <= this (rad/s).");
+              "Swing-up success: |rate(T) - goal| <= this (rad/s).");
 DEFINE_string(angle_state, "",
-              "States judged as angles (modulo 2 pi): names or indices, comma-separated, or "
-              "none (default: the state named theta).");
+              "Swing-up: states judged as angles (modulo 2 pi), names or indices, "
+              "comma-separated, or none (default: the state named theta).");
 DEFINE_string(rate_state, "",
-              "States judged as rates: names or indices, comma-separated, or none (default: the "
-              "state named thetadot).");
+              "Swing-up: states judged as rates, names or indices, comma-separated, or none "
+              "(default: the state named thetadot).");
 DEFINE_string(plugin_dir, "",
               "Robot plugin directories, colon-separated, searched before $DIRTREL_ROBOT_PATH "
               "and the default directory next to this program (../lib/dirtrel/robots).");
@@ -96,6 +98,9 @@ int main(int argc, char** argv) {
         f.out = FLAGS_out;
         f.angle_tolerance = FLAGS_angle_tolerance;
         f.rate_tolerance = FLAGS_rate_tolerance;
+        f.angle_tolerance_given =
+            !gflags::GetCommandLineFlagInfoOrDie("angle_tolerance").is_default;
+        f.rate_tolerance_given = !gflags::GetCommandLineFlagInfoOrDie("rate_tolerance").is_default;
         f.angle_state = FLAGS_angle_state;
         f.rate_state = FLAGS_rate_state;
         f.plugin_dir = FLAGS_plugin_dir;

@@ -12,31 +12,21 @@
 
 #include "solver/io/solution_json.h"
 #include "tests/support/run_command.h"
+#include "tests/support/temp_files.h"
 
 namespace dirtrel {
 namespace {
 
 using testing::RunResult;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_infeasible_" + std::to_string(getpid()) + "_" + name;
-}
-
 // `problem` (a shipped file) with `from` replaced by `to`.
 std::string Variant(const std::string& problem, const std::string& name, const std::string& from,
                     const std::string& to) {
-  std::string text = ReadAll(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/" + problem);
+  std::string text = testing::ReadAll(std::string(DIRTREL_SOURCE_DIR) + "/data/problems/" + problem);
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const std::string path = TempPath(name + ".yaml");
+  const std::string path = testing::TempPath("infeasible", name + ".yaml");
   std::ofstream(path) << text;
   return path;
 }
@@ -53,7 +43,7 @@ class InfeasibleProblem : public ::testing::TestWithParam<InfeasibleCase> {};
 
 TEST_P(InfeasibleProblem, EndsWithExitCode4AndNamesTheUnmetConstraints) {
   const InfeasibleCase& c = GetParam();
-  const std::string out = TempPath(c.name);
+  const std::string out = testing::TempPath("infeasible", c.name);
   const RunResult r = testing::RunCommand(
       testing::Tool("dirtrel_solve") + " --problem=" + Variant(c.problem, c.name, c.from, c.to) +
       " --noplot --out=" + out + " 2>&1");
@@ -111,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(InfeasibleProblem, FeasibleProblemStillConverges) {
   const RunResult r = testing::RunCommand(
       testing::Tool("dirtrel_solve") + " --problem=" + DIRTREL_SOURCE_DIR +
-      "/data/problems/double_integrator.yaml --noplot --out=" + TempPath("feasible") + " 2>&1");
+      "/data/problems/double_integrator.yaml --noplot --out=" + testing::TempPath("infeasible", "feasible") + " 2>&1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 

@@ -13,16 +13,13 @@
 
 #include "solver/io/solution_json.h"
 #include "tests/support/run_command.h"
+#include "tests/support/temp_files.h"
 
 namespace dirtrel {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_non_finite_" + std::to_string(getpid()) + "_" + name;
-}
-
 std::string UnstableProblem() {
-  const std::string path = TempPath("unstable.yaml");
+  const std::string path = testing::TempPath("non_finite", "unstable.yaml");
   std::ofstream(path) << "robot: linear\n"
                          "parameters: {nx: 1, nu: 1, nw: 1, nq: 0, \"A[0,0]\": 10000, "
                          "\"B[0,0]\": 1, \"G[0,0]\": 1}\n"
@@ -36,7 +33,7 @@ std::string UnstableProblem() {
 }
 
 void ExpectNonFiniteCostFailure(const std::string& method, const std::string& flags) {
-  const std::string out = TempPath(method);
+  const std::string out = testing::TempPath("non_finite", method);
   const testing::RunResult r =
       testing::RunCommand(testing::Tool("dirtrel_solve") + " --problem=" + UnstableProblem() +
                           " --method=" + method + " " + flags + " --noplot --out=" + out + " 2>&1");

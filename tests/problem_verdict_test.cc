@@ -19,27 +19,17 @@
 #include "solver/simulation/simulation_case.h"
 #include "solver/simulation/success_criterion.h"
 #include "tests/support/run_command.h"
+#include "tests/support/temp_files.h"
 
 namespace dirtrel {
 namespace {
 
 std::string Source(const std::string& path) { return std::string(DIRTREL_SOURCE_DIR) + "/" + path; }
 
-std::string Read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_verdict_" + std::to_string(getpid()) + "_" + name;
-}
-
 // A DIRTRAN plan of the double integrator (robot linear, states x0 and x1: no state is named
 // theta or thetadot); returns its solution.json.
 std::string DoubleIntegratorPlan() {
-  const std::string dir = TempPath("plan");
+  const std::string dir = testing::TempPath("verdict", "plan");
   const testing::RunResult r = testing::RunCommand(testing::Tool("dirtrel_solve") + " --problem=" +
                                                    Source("data/problems/double_integrator.yaml") +
                                                    " --noplot --out=" + dir + " 2>&1");
@@ -49,12 +39,12 @@ std::string DoubleIntegratorPlan() {
 
 // double_integrator.yaml with its goal line replaced by `goal` (no simulation section).
 std::string DoubleIntegratorWithGoal(const std::string& goal) {
-  std::string text = Read(Source("data/problems/double_integrator.yaml"));
+  std::string text = testing::ReadAll(Source("data/problems/double_integrator.yaml"));
   const std::string line = "goal: [1, 0]";
   const size_t at = text.find(line);
   EXPECT_NE(at, std::string::npos) << "double_integrator.yaml's goal line changed";
   text.replace(at, line.size(), "goal: " + goal);
-  const std::string path = TempPath("problem.yaml");
+  const std::string path = testing::TempPath("verdict", "problem.yaml");
   std::ofstream(path) << text;
   return path;
 }
@@ -237,7 +227,7 @@ TEST(ProblemVerdictTest, TheSwingUpFlagsOverrideTheDefault) {
 
 // docs/problem_files.md, "Closed-loop verdict", states the defaults; they are the code's.
 TEST(ProblemVerdictTest, TheDocumentedDefaultsAreTheCodes) {
-  const std::string doc = Read(Source("docs/problem_files.md"));
+  const std::string doc = testing::ReadAll(Source("docs/problem_files.md"));
   const std::string row = "| `simulation.goal_tolerance` | ";
   const size_t at = doc.find(row);
   ASSERT_NE(at, std::string::npos) << "the table row of simulation.goal_tolerance is gone";

@@ -11,13 +11,10 @@
 #include "solver/io/output_directory.h"
 #include "solver/io/solution_json.h"
 #include "tests/support/run_command.h"
+#include "tests/support/temp_files.h"
 
 namespace dirtrel {
 namespace {
-
-std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "dirtrel_signal_" + std::to_string(getpid()) + "_" + name;
-}
 
 // Starts a DIRTREL solve that runs for many seconds (the pendulum at N = 301) into `out`, waits
 // for its first progress line (the handler is installed before the solve starts), sends
@@ -46,17 +43,17 @@ void ExpectInterruptedAndWritten(const testing::RunResult& r, const std::string&
 }
 
 TEST(SignalStop, SigtermStopsAndWritesTheBestIterate) {
-  const std::string out = TempPath("term");
+  const std::string out = testing::TempPath("signal", "term");
   ExpectInterruptedAndWritten(SolveAndSignal(out, "kill -s TERM $pid"), out);
 }
 
 TEST(SignalStop, SighupStopsAndWritesTheBestIterate) {
-  const std::string out = TempPath("hup");
+  const std::string out = testing::TempPath("signal", "hup");
   ExpectInterruptedAndWritten(SolveAndSignal(out, "kill -s HUP $pid"), out);
 }
 
 TEST(SignalStop, ASecondSigintDoesNotLoseTheWrite) {
-  const std::string out = TempPath("int_twice");
+  const std::string out = testing::TempPath("signal", "int_twice");
   const testing::RunResult r =
       SolveAndSignal(out, "kill -s INT $pid; sleep 0.005; kill -s INT $pid");
   ExpectInterruptedAndWritten(r, out);

@@ -12,6 +12,7 @@
 #include "solver/lqr/robust_cost.h"
 #include "solver/lqr/tvlqr.h"
 #include "solver/prepare_problem.h"
+#include "solver/residuals/funnel_spread.h"
 #include "solver/solve.h"
 
 namespace dirtrel {
@@ -219,14 +220,31 @@ TEST(DirtrelEndToEnd, AutoInnerSolverSwitchesWhereCeresStalls) {
   ExpectLiftedEqualsReduced(p, s, 1e-6);
 }
 
-TEST(DirtrelEndToEnd, CartPoleConvergesClearOfTheForceLimit) {
+// The paper's cart-pole with the defaults: DIRTREL converges to a plan whose funnel is smaller
+// than DIRTRAN's (l_W by Algorithm 1, the same weights), and whose robust input bound holds: at
+// every knot after the first (E_1 = 0), the nominal input plus the funnel's half-width in
+// input, sqrt(K E K'), stays within the 10 N limit. Both are recomputed here from the
+// solution's u, K and E, not read from the solver's own constraint values.
+TEST(DirtrelEndToEnd, CartPoleShrinksTheFunnelWithinTheForceLimit) {
+  PreparedProblem dirtran = Prepared("cartpole.yaml", Method::kDirtran);
+  const Solution a = Solve(dirtran.problem, dirtran.robot, SolveOptions(), nullptr);
   PreparedProblem p = Prepared("cartpole.yaml", Method::kDirtrel);
   const Solution s = Solve(p.problem, p.robot, SolveOptions(), nullptr);
+  ASSERT_TRUE(a.converged) << a.status;
   ASSERT_TRUE(s.converged) << s.status;
   EXPECT_LE(s.max_defect, 1e-6);
   EXPECT_LE(s.max_violation, 1e-6);
-  // Clear of +-10 N by at least 1% of the limit (DIRTRAN's plan saturates at 10).
-  EXPECT_LE(s.u.cwiseAbs().maxCoeff(), 9.9);
+  EXPECT_LT(s.cost_robust_algorithm1, a.cost_robust_algorithm1);
+  ASSERT_EQ(s.E.size(), size_t(s.N));
+  ASSERT_EQ(s.K.size(), size_t(s.N - 1));
+  for (int i = 1; i + 1 < s.N; ++i) {
+    const Eigen::MatrixXd spread = s.K[size_t(i)] * s.E[size_t(i)] * s.K[size_t(i)].transpose();
+    // The constraint's half-width sqrtm_eps underestimates sqrt(K E K') by at most
+    // kFunnelSpreadEpsilon (1e-4 N, regularized_sqrtm.h); 1e-6 N is the solver's tolerance.
+    EXPECT_LE(std::abs(s.u(i, 0)) + std::sqrt(std::max(0.0, spread(0, 0))),
+              10.0 + kFunnelSpreadEpsilon + 1e-6)
+        << "knot " << i;
+  }
 }
 
 }  // namespace

@@ -15,12 +15,16 @@ class CostFunction;
 
 namespace dirtrel {
 
+class WeightedHessian;
+
 // A residual block as it was given, before any penalty reshapes it: its cost function (c, g or
 // r_cost, with derivatives) and the parameter blocks it reads. Solvers that keep their own
-// multipliers (interior_point.h) evaluate these.
+// multipliers (interior_point.h) evaluate these; `hessian`, where the block has one, gives
+// them its exact second derivatives (else they difference the Jacobian).
 struct RawBlock {
   std::shared_ptr<const ceres::CostFunction> function;
   std::vector<double*> parameters;
+  std::shared_ptr<const WeightedHessian> hessian;
 };
 
 enum class ConstraintKind { kEquality, kInequality };

@@ -37,17 +37,19 @@ ceres::ResidualBlockId PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunc
   std::shared_ptr<const ceres::CostFunction> raw(std::move(cost));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   costs_.push_back({std::move(label), std::move(group), raw->num_residuals(),
-                    RawEvaluator(raw, blocks), RawBlock{counted, blocks}});
+                    RawEvaluator(raw, blocks), RawBlock{counted, blocks, nullptr}});
   costs_.back().id = problem_->AddResidualBlock(
       std::make_unique<CostTermResidual>(counted, state_).release(), nullptr, blocks);
   return costs_.back().id;
 }
 
-ceres::ResidualBlockId PenalizedProblem::AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
-                                   std::vector<double*> blocks, std::string label) {
+ceres::ResidualBlockId PenalizedProblem::AddEquality(
+    std::unique_ptr<ceres::CostFunction> constraint, std::vector<double*> blocks, std::string label,
+    std::shared_ptr<const WeightedHessian> hessian) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(constraint));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   auto block = NewBlock(raw, counted, blocks, std::move(label), ConstraintKind::kEquality);
+  block->raw.hessian = std::move(hessian);
   constraint_ids_.push_back(problem_->AddResidualBlock(
       std::make_unique<EqualityPenaltyResidual>(counted, block).release(), nullptr, blocks));
   return constraint_ids_.back();
@@ -75,7 +77,7 @@ std::shared_ptr<ConstraintBlock> PenalizedProblem::NewBlock(
   block->size = raw->num_residuals();
   block->lambda.assign(block->size, 0.0);
   block->evaluate = RawEvaluator(std::move(raw), blocks);
-  block->raw = RawBlock{std::move(counted), blocks};
+  block->raw = RawBlock{std::move(counted), blocks, nullptr};
   constraints_.push_back(block);
   penalized_.push_back(block);
   return block;

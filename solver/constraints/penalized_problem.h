@@ -91,8 +91,11 @@ class PenalizedProblem {
     return AddEquality(MakeAutoDiffCostFunction(std::move(constraint)), std::move(blocks),
                        std::move(label));
   }
+  // `hessian`: the block's exact second derivatives, if it has them (weighted_hessian.h);
+  // solvers that use second derivatives difference its Jacobian else.
   ceres::ResidualBlockId AddEquality(std::unique_ptr<ceres::CostFunction> constraint,
-                                     std::vector<double*> blocks, std::string label);
+                                     std::vector<double*> blocks, std::string label,
+                                     std::shared_ptr<const WeightedHessian> hessian = nullptr);
 
   // `delta`: the barrier's activation scale per component (empty: 1 for all).
   template <class Functor, penalized_detail::EnableIfFunctor<Functor> = 0>

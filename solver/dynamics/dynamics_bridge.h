@@ -18,13 +18,14 @@
 #ifndef DIRTREL_SOLVER_DYNAMICS_DYNAMICS_BRIDGE_H_
 #define DIRTREL_SOLVER_DYNAMICS_DYNAMICS_BRIDGE_H_
 
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Core>
-#include <ceres/jet.h>
-
 #include "dirtrel/robot_model.h"
+#include "solver/dynamics/dynamics_memo.h"
 #include "solver/linalg/row_major.h"
 
 namespace dirtrel {
@@ -32,7 +33,7 @@ namespace dirtrel {
 namespace bridge_detail {
 
 struct Scratch {
-  std::vector<double> z, f, jacobian, hessian;
+  std::vector<double> z;
 };
 inline Scratch& ThreadScratch() {
   thread_local Scratch scratch;
@@ -62,26 +63,28 @@ struct Bridge<ceres::Jet<double, N>> {
     const int nz = nx + nu + nw;
     Scratch& s = ThreadScratch();
     s.z.resize(nz);
-    s.f.resize(nx);
-    s.jacobian.resize(static_cast<size_t>(nx) * nz);
     const J* parts[3] = {x, u, w};
     const int sizes[3] = {nx, nu, nw};
-    Eigen::Matrix<double, Eigen::Dynamic, N> lanes(nz, N);
+    // The inputs in one list: their values into the scratch, their lanes read in place.
+    thread_local std::vector<const J*> inputs;
+    inputs.resize(size_t(nz));
     for (int b = 0, j = 0; b < 3; ++b) {
       for (int e = 0; e < sizes[b]; ++e, ++j) {
         s.z[j] = parts[b][e].a;
-        lanes.row(j) = parts[b][e].v.transpose();
+        inputs[size_t(j)] = &parts[b][e];
       }
     }
-    if (!robot.Jacobian(s.z.data(), s.z.data() + nx, s.z.data() + nx + nu, s.f.data(),
-                        s.jacobian.data())) {
-      return false;
-    }
-    const Eigen::Map<const RowMajorMatrix> jac(s.jacobian.data(), nx, nz);
-    const Eigen::Matrix<double, Eigen::Dynamic, N> out = jac * lanes;
+    const double *f = nullptr, *jacobian = nullptr;
+    if (!PluginDerivatives(robot, s.z, 1, &f, &jacobian, nullptr)) return false;
+    // xdot_i.v = sum_j J(i, j) z_j.v, as fixed-size lane updates (the matrices are too small
+    // for a blocked product to pay).
     for (int i = 0; i < nx; ++i) {
-      xdot[i].a = s.f[i];
-      xdot[i].v = out.row(i).transpose();
+      const double* row = jacobian + static_cast<size_t>(i) * nz;
+      xdot[i].a = f[i];
+      xdot[i].v.setZero();
+      for (int j = 0; j < nz; ++j) {
+        if (row[j] != 0.0) xdot[i].v += row[j] * inputs[size_t(j)]->v;
+      }
       // ceres::isfinite(Jet) looks at the value only: check the lanes too.
       if (!std::isfinite(xdot[i].a) || !xdot[i].v.allFinite()) return false;
     }
@@ -99,47 +102,58 @@ struct Bridge<ceres::Jet<ceres::Jet<double, M>, N>> {
     const int nz = nx + nu + nw;
     Scratch& s = ThreadScratch();
     s.z.resize(nz);
-    s.f.resize(nx);
-    s.jacobian.resize(static_cast<size_t>(nx) * nz);
-    s.hessian.resize(static_cast<size_t>(nx) * nz * nz);
-    // d: inner lanes of the value (nz x M); b_k: outer lanes' values (nz x N);
-    // c_k: outer lanes' inner lanes (one nz x M block per k).
-    Eigen::Matrix<double, Eigen::Dynamic, M> d(nz, M);
-    Eigen::Matrix<double, Eigen::Dynamic, N> b(nz, N);
-    std::vector<Eigen::Matrix<double, Eigen::Dynamic, M>> c(N, Eigen::Matrix<double, Eigen::Dynamic, M>(nz, M));
     const J2* parts[3] = {x, u, w};
     const int sizes[3] = {nx, nu, nw};
+    // The inputs in one list; b (nz x N): the outer lanes' values b_k.
+    thread_local std::vector<const J2*> inputs;
+    thread_local Eigen::Matrix<double, Eigen::Dynamic, N> b, hb;
+    inputs.resize(size_t(nz));
+    b.resize(nz, N);
     for (int p = 0, j = 0; p < 3; ++p) {
       for (int e = 0; e < sizes[p]; ++e, ++j) {
         const J2& zj = parts[p][e];
         s.z[j] = zj.a.a;
-        d.row(j) = zj.a.v.transpose();
-        for (int k = 0; k < N; ++k) {
-          b(j, k) = zj.v[k].a;
-          c[k].row(j) = zj.v[k].v.transpose();
+        inputs[size_t(j)] = &zj;
+        for (int k = 0; k < N; ++k) b(j, k) = zj.v[k].a;
+      }
+    }
+    const double *f = nullptr, *jacobian = nullptr, *hessian = nullptr;
+    if (!PluginDerivatives(robot, s.z, 2, &f, &jacobian, &hessian)) return false;
+    // Lane by lane, with fixed-size updates (the matrices are too small for blocked products
+    // to pay), skipping the zeros of J and of H_i b:
+    //   a.v = J d,  v[k].a = J b_k,  v[k].v = J c_k + (H_i b_k)' d.
+    for (int i = 0; i < nx; ++i) {
+      const double* row = jacobian + static_cast<size_t>(i) * nz;
+      const double* hi = hessian + static_cast<size_t>(i) * nz * nz;  // row-major nz x nz
+      hb.setZero(nz, N);                                              // column k is H_i b_k
+      for (int j = 0; j < nz; ++j) {
+        for (int l = 0; l < nz; ++l) {
+          if (hi[j * nz + l] != 0.0) hb.row(j) += hi[j * nz + l] * b.row(l);
         }
       }
-    }
-    if (!robot.Hessian(s.z.data(), s.z.data() + nx, s.z.data() + nx + nu, s.f.data(),
-                       s.jacobian.data(), s.hessian.data())) {
-      return false;
-    }
-    const Eigen::Map<const RowMajorMatrix> jac(s.jacobian.data(), nx, nz);
-    const Eigen::Matrix<double, Eigen::Dynamic, M> jd = jac * d;  // nx x M
-    const Eigen::Matrix<double, Eigen::Dynamic, N> jb = jac * b;  // nx x N
-    for (int i = 0; i < nx; ++i) {
-      const Eigen::Map<const RowMajorMatrix> hi(s.hessian.data() + static_cast<size_t>(i) * nz * nz,
-                                           nz, nz);
-      const Eigen::Matrix<double, N, M> hbd = b.transpose() * hi * d;  // H_i[b_k, d_m]
-      xdot[i].a.a = s.f[i];
-      xdot[i].a.v = jd.row(i).transpose();
+      J2& out = xdot[i];
+      out.a.a = f[i];
+      out.a.v.setZero();
       for (int k = 0; k < N; ++k) {
-        xdot[i].v[k].a = jb(i, k);
-        xdot[i].v[k].v = (jac.row(i) * c[k]).transpose() + hbd.row(k).transpose();
+        out.v[k].a = 0.0;
+        out.v[k].v.setZero();
       }
-      if (!std::isfinite(xdot[i].a.a) || !xdot[i].a.v.allFinite()) return false;
+      for (int j = 0; j < nz; ++j) {
+        const J2& zj = *inputs[size_t(j)];
+        if (row[j] != 0.0) {
+          out.a.v += row[j] * zj.a.v;
+          for (int k = 0; k < N; ++k) {
+            out.v[k].a += row[j] * zj.v[k].a;
+            out.v[k].v += row[j] * zj.v[k].v;
+          }
+        }
+        for (int k = 0; k < N; ++k) {
+          if (hb(j, k) != 0.0) out.v[k].v += hb(j, k) * zj.a.v;
+        }
+      }
+      if (!std::isfinite(out.a.a) || !out.a.v.allFinite()) return false;
       for (int k = 0; k < N; ++k) {
-        if (!std::isfinite(xdot[i].v[k].a) || !xdot[i].v[k].v.allFinite()) return false;
+        if (!std::isfinite(out.v[k].a) || !out.v[k].v.allFinite()) return false;
       }
     }
     return true;

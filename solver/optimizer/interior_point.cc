@@ -358,8 +358,13 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       ++restorations;
       nlp.Scatter(z);
       Restore(problem, options.restoration_iterations);
+      const VectorXd before = z;
       z = nlp.Gather();
       if (!nlp.Evaluate(true, &failed)) {
+        // Back to the last iterate, which evaluates: the result is never a point that cannot.
+        z = before;
+        nlp.Scatter(z);
+        nlp.Evaluate(true, nullptr);
         result.status = OuterLoopStatus::kFailed;
         result.failure = "could not evaluate " + failed + " after the restoration phase";
         break;
@@ -395,6 +400,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     if (!accepted || !f_type) {
       filter.emplace_back((1.0 - 1e-5) * theta, phi - 1e-5 * theta);
     }
+    const VectorXd z_before = z;
     z += alpha * step_z;
     s += alpha * step_s;
     lambda += alpha * (lambda_plus - lambda);
@@ -405,6 +411,10 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     nlp.Scatter(z);
     if (!nlp.Evaluate(true, &failed)) {
+      // Back to the last iterate, which evaluates: the result is never a point that cannot.
+      z = z_before;
+      nlp.Scatter(z);
+      nlp.Evaluate(true, nullptr);
       result.status = OuterLoopStatus::kFailed;
       result.failure = "could not evaluate " + failed + " at an accepted iterate";
       break;

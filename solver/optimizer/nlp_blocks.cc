@@ -1,11 +1,13 @@
 #include "solver/optimizer/nlp_blocks.h"
 
+#include <ceres/cost_function.h>
+#include <ceres/problem.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
 
-#include <ceres/cost_function.h>
-#include <ceres/problem.h>
+#include "solver/residuals/weighted_hessian.h"
 
 namespace dirtrel {
 
@@ -187,6 +189,23 @@ Eigen::VectorXd NlpBlocks::InequalityTransposeTimes(const Eigen::VectorXd& b) co
 bool NlpBlocks::BlockHessian(int index, const Eigen::VectorXd& w, Eigen::MatrixXd* hessian) const {
   const Block& b = blocks_.at(size_t(index));
   const Eigen::Index n = Eigen::Index(b.columns.size());
+  // The exact one, over all the block's coordinates: keep the free ones'. Where it cannot be
+  // evaluated, the differences below try (and count their failures with the block's).
+  Eigen::MatrixXd full;
+  if (b.raw.hessian && b.raw.hessian->Evaluate(b.raw.parameters.data(), w.data(), &full)) {
+    const std::vector<int32_t>& sizes = b.raw.function->parameter_block_sizes();
+    std::vector<int> start(sizes.size(), 0);
+    for (size_t k = 1; k < sizes.size(); ++k) start[k] = start[k - 1] + sizes[k - 1];
+    std::vector<int> local(b.columns.size());
+    for (size_t j = 0; j < b.columns.size(); ++j) {
+      local[j] = start[size_t(b.parameter[j])] + b.entry[j];
+    }
+    hessian->resize(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      for (Eigen::Index i = 0; i < n; ++i) (*hessian)(i, j) = full(local[i], local[j]);
+    }
+    return true;
+  }
   hessian->setZero(n, n);
   const double step = std::cbrt(std::numeric_limits<double>::epsilon());
   Eigen::VectorXd value(b.rows);

@@ -74,7 +74,8 @@ class NlpBlocks {
   Eigen::VectorXd InequalityTimes(const Eigen::VectorXd& v) const;
 
   // The Hessian of w' r_b in block b's free coordinates (columns.size() square) at the current
-  // parameter values, by central differences of the exact gradient J_b' w, symmetrised. The
+  // parameter values: the block's exact one where it has one (RawBlock::hessian) and it can be
+  // evaluated, else by central differences of the exact gradient J_b' w, symmetrised. The
   // step per coordinate is eps^(1/3) (1 + |z_k|), which balances truncation (O(step^2)) and
   // rounding (O(eps / step)). The parameter blocks are restored. False if an evaluation fails.
   bool BlockHessian(int b, const Eigen::VectorXd& w, Eigen::MatrixXd* hessian) const;

@@ -10,11 +10,14 @@
 #include "solver/dynamics/integrator.h"
 #include "solver/error.h"
 #include "solver/linalg/symmetric_sqrt.h"
+#include "solver/residuals/autodiff.h"
 #include "solver/residuals/bound_residual.h"
 #include "solver/residuals/boundary_state_residual.h"
 #include "solver/residuals/circle_obstacle_residual.h"
 #include "solver/residuals/duration_bound_residual.h"
+#include "solver/residuals/dynamics_defect_hessian.h"
 #include "solver/residuals/dynamics_defect_residual.h"
+#include "solver/residuals/memoized_dynamics.h"
 #include "solver/residuals/minimum_time_residual.h"
 #include "solver/residuals/running_cost_residual.h"
 #include "solver/residuals/terminal_cost_residual.h"
@@ -59,10 +62,13 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
   for (int i = 0; i + 1 < N; ++i) cp.AddParameterBlock(vars->input(i), vars->nu());
 
   // Dynamics defects.
+  const DynamicsDefectResidual defect(robot, problem.integrator);
+  const std::shared_ptr<const WeightedHessian> defect_hessian = MakeDynamicsDefectHessian(defect);
   for (int i = 0; i + 1 < N; ++i) {
-    out->AddEquality(DynamicsDefectResidual(robot, problem.integrator),
-                     {vars->state(i), vars->input(i), h, vars->state(i + 1)},
-                     "dynamics defect, interval " + std::to_string(i));
+    out->AddEquality(
+        std::make_unique<MemoizedDynamicsCostFunction>(MakeAutoDiffCostFunction(defect)),
+        {vars->state(i), vars->input(i), h, vars->state(i + 1)},
+        "dynamics defect, interval " + std::to_string(i), defect_hessian);
   }
   // Boundary states.
   if (problem.initial_state_constraint) {

@@ -145,7 +145,8 @@ def solve_table(args):
     head += " l_W DIRTRAN |" + "".join(f" l_W {v} |" for v, _ in variants)
     print(head)
     print("|---" * (head.count("|") - 1) + "|")
-    mark = lambda s: "" if s["converged"] else " (not converged)"
+    mark = lambda s: "" if s["converged"] else " (%s)" % (
+        "infeasible" if s.get("status") == "infeasible" else "not converged")
     per_iter = lambda t, s: f"{1e3 * t / max(1, s['inner_iterations']):.2f}"
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.problems.split(","):

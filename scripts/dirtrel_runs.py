@@ -17,11 +17,12 @@ PROJECTED = ["--inner_solver=projected", "--threads=1"]
 
 def solve(build, problem, out, flags=()):
     """Solves `problem` into `out` (no plot); returns the parsed solution.json. Exits on a tool
-    failure; a run that does not converge (exit 3) is returned, marked converged: false."""
+    failure; a run that does not converge (exit 3) or ends infeasible (exit 4) is returned,
+    marked converged: false (its status says which)."""
     cmd = [os.path.join(build, "bin", "dirtrel_solve"), "--problem=" + problem,
            "--out=" + out, "--noplot"] + list(flags)
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if r.returncode not in (0, 3):
+    if r.returncode not in (0, 3, 4):
         sys.exit("failed: " + " ".join(cmd) + "\n" + r.stdout)
     with open(os.path.join(out, "solution.json")) as f:
         return json.load(f)

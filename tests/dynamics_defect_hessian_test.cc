@@ -26,6 +26,7 @@
 #include "solver/problem_names.h"
 #include "solver/residuals/autodiff.h"
 #include "solver/residuals/memoized_dynamics.h"
+#include "tests/support/forwarding_robot.h"
 
 namespace dirtrel {
 namespace {
@@ -143,38 +144,20 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // A robot that counts its Jacobian and Hessian calls and forwards them to a shipped plugin.
-class CountingRobot : public RobotModel {
+class CountingRobot : public testing::ForwardingRobot {
  public:
-  explicit CountingRobot(std::shared_ptr<RobotModel> inner) : inner_(std::move(inner)) {}
-  std::string Name() const override { return inner_->Name(); }
-  int NumStates() const override { return inner_->NumStates(); }
-  int NumInputs() const override { return inner_->NumInputs(); }
-  int NumDisturbances() const override { return inner_->NumDisturbances(); }
-  int NumConfigurations() const override { return inner_->NumConfigurations(); }
-  std::vector<std::string> StateNames() const override { return inner_->StateNames(); }
-  std::vector<std::string> InputNames() const override { return inner_->InputNames(); }
-  std::vector<std::string> DisturbanceNames() const override { return inner_->DisturbanceNames(); }
-  std::vector<ParameterInfo> Parameters() const override { return inner_->Parameters(); }
-  bool SetParameter(const std::string& name, double value, std::string* error) override {
-    return inner_->SetParameter(name, value, error);
-  }
-  bool Dynamics(const double* x, const double* u, const double* w, double* xdot) const override {
-    return inner_->Dynamics(x, u, w, xdot);
-  }
+  using ForwardingRobot::ForwardingRobot;
   bool Jacobian(const double* x, const double* u, const double* w, double* xdot,
                 double* jacobian) const override {
     ++jacobians;
-    return inner_->Jacobian(x, u, w, xdot, jacobian);
+    return ForwardingRobot::Jacobian(x, u, w, xdot, jacobian);
   }
   bool Hessian(const double* x, const double* u, const double* w, double* xdot, double* jacobian,
                double* hessian) const override {
     ++hessians;
-    return inner_->Hessian(x, u, w, xdot, jacobian, hessian);
+    return ForwardingRobot::Hessian(x, u, w, xdot, jacobian, hessian);
   }
   mutable int jacobians = 0, hessians = 0;
-
- private:
-  std::shared_ptr<RobotModel> inner_;
 };
 
 // The quadrotor's defect has 29 coordinates: two passes of 16 Jet lanes per Jacobian, four

@@ -14,6 +14,7 @@
 
 #include "dirtrel/plugin_check.h"
 #include "plugins/loader.h"
+#include "tests/support/forwarding_robot.h"
 
 namespace dirtrel {
 namespace {
@@ -133,7 +134,7 @@ TEST(PluginDerivativesTest, CatchesTheWrongDerivativePlugin) {
 }
 
 // Forwards to a robot and corrupts one thing: the checker must catch each kind of mistake.
-class CorruptedRobot : public RobotModel {
+class CorruptedRobot : public testing::ForwardingRobot {
  public:
   enum Kind {
     kNone,
@@ -146,39 +147,26 @@ class CorruptedRobot : public RobotModel {
     kNotFinite,       // Hessian entry NaN
   };
   CorruptedRobot(std::shared_ptr<RobotModel> inner, Kind kind, int i, int j, int k, double delta)
-      : inner_(std::move(inner)), kind_(kind), i_(i), j_(j), k_(k), delta_(delta) {}
+      : ForwardingRobot(std::move(inner)), kind_(kind), i_(i), j_(j), k_(k), delta_(delta) {}
 
-  std::string Name() const override { return inner_->Name(); }
-  int NumStates() const override { return inner_->NumStates(); }
-  int NumInputs() const override { return inner_->NumInputs(); }
-  int NumDisturbances() const override { return inner_->NumDisturbances(); }
   int NumConfigurations() const override {
-    return kind_ == kConfigurations ? NumStates() + 1 : inner_->NumConfigurations();
+    return kind_ == kConfigurations ? NumStates() + 1 : ForwardingRobot::NumConfigurations();
   }
   std::vector<std::string> StateNames() const override {
-    auto names = inner_->StateNames();
+    auto names = ForwardingRobot::StateNames();
     if (kind_ == kStateNames) names.pop_back();
     return names;
   }
-  std::vector<std::string> InputNames() const override { return inner_->InputNames(); }
-  std::vector<std::string> DisturbanceNames() const override { return inner_->DisturbanceNames(); }
-  std::vector<ParameterInfo> Parameters() const override { return inner_->Parameters(); }
-  bool SetParameter(const std::string& name, double value, std::string* error) override {
-    return inner_->SetParameter(name, value, error);
-  }
-  bool Dynamics(const double* x, const double* u, const double* w, double* xdot) const override {
-    return inner_->Dynamics(x, u, w, xdot);
-  }
   bool Jacobian(const double* x, const double* u, const double* w, double* xdot,
                 double* jacobian) const override {
-    if (!inner_->Jacobian(x, u, w, xdot, jacobian)) return false;
+    if (!ForwardingRobot::Jacobian(x, u, w, xdot, jacobian)) return false;
     if (kind_ == kJacobianEntry) jacobian[i_ * Nz() + j_] += delta_;
     if (kind_ == kJacobianValue) xdot[i_] += delta_;
     return true;
   }
   bool Hessian(const double* x, const double* u, const double* w, double* xdot, double* jacobian,
                double* hessian) const override {
-    if (!inner_->Hessian(x, u, w, xdot, jacobian, hessian)) return false;
+    if (!ForwardingRobot::Hessian(x, u, w, xdot, jacobian, hessian)) return false;
     const int nz = Nz();
     double& hjk = hessian[(i_ * nz + j_) * nz + k_];
     double& hkj = hessian[(i_ * nz + k_) * nz + j_];
@@ -194,7 +182,6 @@ class CorruptedRobot : public RobotModel {
 
  private:
   int Nz() const { return NumStates() + NumInputs() + NumDisturbances(); }
-  std::shared_ptr<RobotModel> inner_;
   const Kind kind_;
   const int i_, j_, k_;
   const double delta_;

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include "dirtrel/robot_model.h"
@@ -53,7 +54,9 @@ inline bool PluginDerivatives(const RobotModel& robot, const std::vector<double>
   const size_t nz = z.size();
   if (memo.depth > 0) {
     for (const MemoEntry& e : memo.entries) {
-      if (e.robot == &robot && e.order >= order && e.z == z) {
+      // Bit for bit: -0.0 and 0.0 compare equal, but a plugin may tell them apart (atan2).
+      if (e.robot == &robot && e.order >= order && e.z.size() == nz &&
+          std::memcmp(e.z.data(), z.data(), nz * sizeof(double)) == 0) {
         *f = e.f.data();
         *jacobian = e.jacobian.data();
         if (hessian) *hessian = e.hessian.data();

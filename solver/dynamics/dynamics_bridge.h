@@ -18,11 +18,11 @@
 #ifndef DIRTREL_SOLVER_DYNAMICS_DYNAMICS_BRIDGE_H_
 #define DIRTREL_SOLVER_DYNAMICS_DYNAMICS_BRIDGE_H_
 
-#include <ceres/jet.h>
-
-#include <Eigen/Core>
 #include <cmath>
 #include <vector>
+
+#include <Eigen/Core>
+#include <ceres/jet.h>
 
 #include "dirtrel/robot_model.h"
 #include "solver/dynamics/dynamics_memo.h"

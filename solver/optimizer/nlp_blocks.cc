@@ -1,11 +1,11 @@
 #include "solver/optimizer/nlp_blocks.h"
 
-#include <ceres/cost_function.h>
-#include <ceres/problem.h>
-
 #include <cmath>
 #include <limits>
 #include <map>
+
+#include <ceres/cost_function.h>
+#include <ceres/problem.h>
 
 #include "solver/residuals/weighted_hessian.h"
 

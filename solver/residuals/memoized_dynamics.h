@@ -5,10 +5,10 @@
 #ifndef DIRTREL_SOLVER_RESIDUALS_MEMOIZED_DYNAMICS_H_
 #define DIRTREL_SOLVER_RESIDUALS_MEMOIZED_DYNAMICS_H_
 
-#include <ceres/cost_function.h>
-
 #include <memory>
 #include <utility>
+
+#include <ceres/cost_function.h>
 
 #include "solver/dynamics/dynamics_memo.h"
 

@@ -14,13 +14,12 @@
 #ifndef DIRTREL_SOLVER_RESIDUALS_NESTED_JET_HESSIAN_H_
 #define DIRTREL_SOLVER_RESIDUALS_NESTED_JET_HESSIAN_H_
 
-#include <ceres/jet.h>
-
-#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <utility>
 #include <vector>
+
+#include <ceres/jet.h>
 
 #include "solver/dynamics/dynamics_memo.h"
 #include "solver/residuals/weighted_hessian.h"

@@ -68,10 +68,10 @@ inline bool PluginDerivatives(const RobotModel& robot, const std::vector<double>
   thread_local MemoEntry unkept;
   MemoEntry& e = memo.depth > 0 ? memo.entries[memo.next] : unkept;
   e.robot = nullptr;
-  e.z = z;
+  if (memo.depth > 0) e.z = z;  // the key
   e.f.resize(size_t(nx));
   e.jacobian.resize(size_t(nx) * nz);
-  const double* x = e.z.data();
+  const double* x = z.data();
   bool ok = false;
   if (order >= 2) {
     e.hessian.resize(size_t(nx) * nz * nz);

@@ -361,10 +361,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       const VectorXd before = z;
       z = nlp.Gather();
       if (!nlp.Evaluate(true, &failed)) {
-        // Back to the last iterate, which evaluates: the result is never a point that cannot.
-        z = before;
-        nlp.Scatter(z);
-        nlp.Evaluate(true, nullptr);
+        z = before;  // the last iterate, which evaluates (the parameters end at z)
         result.status = OuterLoopStatus::kFailed;
         result.failure = "could not evaluate " + failed + " after the restoration phase";
         break;
@@ -411,10 +408,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     }
     nlp.Scatter(z);
     if (!nlp.Evaluate(true, &failed)) {
-      // Back to the last iterate, which evaluates: the result is never a point that cannot.
-      z = z_before;
-      nlp.Scatter(z);
-      nlp.Evaluate(true, nullptr);
+      z = z_before;  // the last iterate, which evaluates (the parameters end at z)
       result.status = OuterLoopStatus::kFailed;
       result.failure = "could not evaluate " + failed + " at an accepted iterate";
       break;
@@ -435,8 +429,10 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     s = best_s;
     lambda = best_lambda;
     y = best_y;
-    nlp.Scatter(z);
   }
+  // The parameters end at z: the last (or best) iterate, never a trial point or a point that
+  // could not be evaluated.
+  nlp.Scatter(z);
   // The multipliers into the constraint blocks (the last iterate's; the best one's otherwise).
   for (const NlpBlocks::Block& b : nlp.blocks()) {
     if (b.kind == Kind::kCost) continue;

@@ -52,6 +52,7 @@ NlpBlocks::NlpBlocks(PenalizedProblem* problem) {
         b.parameter.push_back(int(k));
         b.entry.push_back(j);
         b.columns.push_back(it->second + j);
+        b.local.push_back(b.local_size + j);
       }
       b.local_size += sizes[k];
     }
@@ -193,16 +194,9 @@ bool NlpBlocks::BlockHessian(int index, const Eigen::VectorXd& w, Eigen::MatrixX
   // evaluated, the differences below try (and count their failures with the block's).
   Eigen::MatrixXd full;
   if (b.raw.hessian && b.raw.hessian->Evaluate(b.raw.parameters.data(), w.data(), &full)) {
-    const std::vector<int32_t>& sizes = b.raw.function->parameter_block_sizes();
-    std::vector<int> start(sizes.size(), 0);
-    for (size_t k = 1; k < sizes.size(); ++k) start[k] = start[k - 1] + sizes[k - 1];
-    std::vector<int> local(b.columns.size());
-    for (size_t j = 0; j < b.columns.size(); ++j) {
-      local[j] = start[size_t(b.parameter[j])] + b.entry[j];
-    }
     hessian->resize(n, n);
     for (Eigen::Index j = 0; j < n; ++j) {
-      for (Eigen::Index i = 0; i < n; ++i) (*hessian)(i, j) = full(local[i], local[j]);
+      for (Eigen::Index i = 0; i < n; ++i) (*hessian)(i, j) = full(b.local[i], b.local[j]);
     }
     return true;
   }

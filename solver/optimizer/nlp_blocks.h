@@ -35,9 +35,10 @@ class NlpBlocks {
     int first_row = 0;    // in r (costs), c or g
     int rows = 0;
     // The block's free coordinates (the entries of its parameter blocks that are variables):
-    // for each, its parameter block (index into raw.parameters), its entry in that block, and
-    // its column in z.
-    std::vector<int> parameter, entry, columns;
+    // for each, its parameter block (index into raw.parameters), its entry in that block, its
+    // column in z, and its index among all the block's coordinates (the parameter blocks'
+    // entries stacked in order, constant ones included).
+    std::vector<int> parameter, entry, columns, local;
     int local_size = 0;  // the entries of all its parameter blocks, constant ones included
     double* Coordinate(size_t j) const { return raw.parameters[size_t(parameter[j])] + entry[j]; }
     // At the last Evaluate: the values, and the Jacobian rows x columns.size() (free

@@ -14,7 +14,7 @@
 
 namespace dirtrel {
 
-class MemoizedDynamicsCostFunction : public ceres::CostFunction {
+class MemoizedDynamicsCostFunction final : public ceres::CostFunction {
  public:
   explicit MemoizedDynamicsCostFunction(std::unique_ptr<ceres::CostFunction> inner)
       : inner_(std::move(inner)) {

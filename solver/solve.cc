@@ -191,6 +191,9 @@ DirtrelRun RunDirtrelWith(InnerSolver inner, const Problem& problem,
     InteriorPointOptions ip;
     ip.tolerance = al.tolerance;
     ip.max_iterations = al.max_inner_iterations;
+    // The monotone barrier: started at DIRTRAN's optimum, it stays in that optimum's basin,
+    // which the adaptive barrier, free to raise mu, can leave for a poorer local optimum.
+    ip.adaptive_barrier = false;
     run.result = SolveInteriorPoint(d->penalized.get(), ip, on_iteration);
   } else {
     run.result = SolveAugmentedLagrangian(d->penalized.get(), al, on_iteration);

@@ -313,6 +313,34 @@ TEST(InteriorPoint, PendulumAtN801ConvergesInAboutAsManyIterationsAsAtN51) {
   EXPECT_LE(r.outer_iterations, 142);
 }
 
+// The cart-pole swing-up saturates its force limit over long arcs. With the monotone barrier
+// the gradient's scale (the time step h) sets when mu falls: at N = 801 it falls to 1.5e-4
+// within 8 iterations, far from the optimum, and the fraction to the boundary then cuts each
+// step short while the arcs' ends move about one knot per iteration (224 iterations). The
+// adaptive barrier keeps the iteration count flat: the aim is at most twice N = 51's.
+// Both reach IPOPT's optimum at N = 801, 19.4076 (docs/benchmarks.md; 1e-4 relative, the
+// aim's tolerance).
+TEST(InteriorPoint, CartPoleAtN801TakesAtMostTwiceTheIterationsOfN51) {
+  Transcribed coarse("cartpole.yaml", 51);
+  const AugmentedLagrangianResult r51 =
+      SolveInteriorPoint(&coarse.pp, InteriorPointOptions(), nullptr);
+  ASSERT_TRUE(r51.converged) << r51.StatusText();
+  Transcribed fine("cartpole.yaml", 801);
+  const AugmentedLagrangianResult r801 =
+      SolveInteriorPoint(&fine.pp, InteriorPointOptions(), nullptr);
+  ASSERT_TRUE(r801.converged) << r801.StatusText();
+  EXPECT_NEAR(fine.pp.Objective(), 19.4076, 19.4076e-4);
+  EXPECT_LE(r801.outer_iterations, 2 * r51.outer_iterations);
+
+  InteriorPointOptions monotone;
+  monotone.adaptive_barrier = false;
+  Transcribed again("cartpole.yaml", 801);
+  const AugmentedLagrangianResult m801 = SolveInteriorPoint(&again.pp, monotone, nullptr);
+  ASSERT_TRUE(m801.converged) << m801.StatusText();
+  EXPECT_NEAR(again.pp.Objective(), 19.4076, 19.4076e-4);
+  EXPECT_GT(m801.outer_iterations, 2 * r51.outer_iterations);
+}
+
 // The quadrotor through the forest at N = 121 from the straight line through the trees: the
 // line search finds no acceptable step at violation 9.7, the restoration phase reaches a
 // feasible point, and the method converges from there.

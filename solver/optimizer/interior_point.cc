@@ -11,6 +11,7 @@
 #include <ceres/solver.h>
 
 #include "solver/interrupt.h"
+#include "solver/optimizer/barrier_oracle.h"
 #include "solver/optimizer/lagrangian_hessian.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
@@ -160,6 +161,11 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   std::vector<std::pair<double, double>> filter;
   double filter_mu = -1.0, theta_max = -1.0, theta_min = 0.0;
   double delta_w_last = 0.0;
+  // The adaptive barrier's mode and its progress filter of (f, theta) pairs (free mode goes on
+  // while each iterate is acceptable to it).
+  bool free_mode = options.adaptive_barrier;
+  std::vector<std::pair<double, double>> progress_filter;
+  const double mu_max = 1e3 * options.mu_initial;
   const double mu_min = std::min(options.tolerance, options.optimality_tolerance) / 10.0;
 
   VectorXd best_z = z, best_s = s, best_lambda = lambda, best_y = y;
@@ -213,9 +219,27 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       result.status = OuterLoopStatus::kInterrupted;
       break;
     }
-    // The barrier parameter falls while its problem is solved to 10 mu (several times in one
-    // iteration if the error allows).
-    while (mu > mu_min && Error(nlp, grad_f, s, lambda, y, mu).max() <= 10.0 * mu) {
+    // The barrier parameter. Adaptive: chosen after the factorisation by the oracle while the
+    // iterates keep making progress (free mode), else monotone from 0.8 avg(s y) until they do.
+    bool oracle = false;
+    if (options.adaptive_barrier && y.size() > 0) {
+      const double theta_now = Infeasibility(nlp, s);
+      const double margin = 1e-5 * std::min(1.0, e0.max());
+      const bool progress = std::all_of(
+          progress_filter.begin(), progress_filter.end(),
+          [&](const auto& p) { return objective < p.first || theta_now < p.second; });
+      if (progress) {
+        free_mode = true;
+        progress_filter.emplace_back(objective - margin, theta_now - margin);
+      } else if (free_mode) {
+        free_mode = false;
+        mu = std::clamp(0.8 * s.dot(y) / double(y.size()), mu_min, mu_max);
+      }
+      oracle = free_mode;
+    }
+    // Monotone: the barrier parameter falls while its problem is solved to 10 mu (several
+    // times in one iteration if the error allows).
+    while (!oracle && mu > mu_min && Error(nlp, grad_f, s, lambda, y, mu).max() <= 10.0 * mu) {
       mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
     }
 
@@ -275,12 +299,44 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       break;
     }
     if (delta_w > 0.0) delta_w_last = delta_w;
-    const VectorXd dz = cholesky.solve(rhs);
+    // The fraction to the boundary: from the barrier parameter in monotone mode, from the KKT
+    // error in free mode (it does not wait for mu to fall).
+    double tau = std::max(0.99, 1.0 - mu);
+    VectorXd dz;
+    if (oracle) {
+      // The step is affine in mu: d = d_aff + sigma d_cen with mu = sigma avg(s y)
+      // (barrier_oracle.h).
+      const double average = s.dot(y) / double(y.size());
+      const VectorXd dz_aff =
+          cholesky.solve(rhs - nlp.InequalityTransposeTimes(mu * s.cwiseInverse()));
+      const VectorXd dz_cen =
+          cholesky.solve(nlp.InequalityTransposeTimes(average * s.cwiseInverse()));
+      tau = std::max(0.99, 1.0 - e0.max());
+      BarrierOracleInput in;
+      in.s = s;
+      in.y = y;
+      in.ds_aff = nlp.InequalityTimes(dz_aff) + g - s;
+      in.ds_cen = nlp.InequalityTimes(dz_cen);
+      in.dy_aff = -y - sigma.cwiseProduct(in.ds_aff);
+      in.dy_cen = average * s.cwiseInverse() - sigma.cwiseProduct(in.ds_cen);
+      in.dual_squared =
+          (grad_f + nlp.EqualityTransposeTimes(lambda) - nlp.InequalityTransposeTimes(y))
+              .squaredNorm();
+      in.primal_squared = c.squaredNorm() + (g - s).squaredNorm();
+      in.num_variables = n;
+      in.num_constraints = int(me + y.size());
+      in.tau = tau;
+      const double centring = ChooseCentring(in, std::max(1e-6, mu_min / average),
+                                             std::min(options.sigma_max, mu_max / average));
+      mu = centring * average;
+      dz = dz_aff + centring * dz_cen;
+    } else {
+      dz = cholesky.solve(rhs);
+    }
     const VectorXd lambda_plus = lambda + (nlp.EqualityTimes(dz) + c).cwiseQuotient(delta_c);
     const VectorXd ds = nlp.InequalityTimes(dz) + g - s;
     const VectorXd dy = mu * s.cwiseInverse() - y - sigma.cwiseProduct(ds);
 
-    const double tau = std::max(0.99, 1.0 - mu);
     const double alpha_y = FractionToBoundary(y, dy, tau);
     const double theta = Infeasibility(nlp, s);
     const double phi = BarrierObjective(nlp, s, mu);
@@ -402,9 +458,11 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
     s += alpha * step_s;
     lambda += alpha * (lambda_plus - lambda);
     y += alpha_y * dy;
-    // Keep y within a factor 1e10 of the central path (IPOPT's kappa_Sigma).
+    // Keep y within a factor 1e10 of the central path (IPOPT's kappa_Sigma), whose parameter
+    // in free mode is the new point's average complementarity.
+    const double centre = oracle ? std::min(1e3, s.dot(y) / double(y.size())) : mu;
     for (Eigen::Index i = 0; i < y.size(); ++i) {
-      y[i] = std::clamp(y[i], mu / (1e10 * s[i]), 1e10 * mu / s[i]);
+      y[i] = std::clamp(y[i], centre / (1e10 * s[i]), 1e10 * centre / s[i]);
     }
     nlp.Scatter(z);
     if (!nlp.Evaluate(true, &failed)) {

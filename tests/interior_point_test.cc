@@ -317,7 +317,8 @@ TEST(InteriorPoint, PendulumAtN801ConvergesInAboutAsManyIterationsAsAtN51) {
 // the gradient's scale (the time step h) sets when mu falls: at N = 801 it falls to 1.5e-4
 // within 8 iterations, far from the optimum, and the fraction to the boundary then cuts each
 // step short while the arcs' ends move about one knot per iteration (224 iterations). The
-// adaptive barrier keeps the iteration count flat: the aim is at most twice N = 51's.
+// default switches to the adaptive barrier after five such steps in a row, which keeps the
+// iteration count flat: the aim is at most twice N = 51's.
 // Both reach IPOPT's optimum at N = 801, 19.4076 (docs/benchmarks.md; 1e-4 relative, the
 // aim's tolerance).
 TEST(InteriorPoint, CartPoleAtN801TakesAtMostTwiceTheIterationsOfN51) {

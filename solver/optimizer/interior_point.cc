@@ -163,7 +163,10 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   double delta_w_last = 0.0;
   // The adaptive barrier's mode and its progress filter of (f, theta) pairs (free mode goes on
   // while each iterate is acceptable to it).
-  bool free_mode = options.adaptive_barrier;
+  // It starts monotone; `adaptive` is set once the fraction to the boundary has cut the step
+  // short options.short_steps_before_adaptive times in a row.
+  bool adaptive = false, free_mode = false;
+  int short_steps = 0;
   std::vector<std::pair<double, double>> progress_filter;
   const double mu_max = 1e3 * options.mu_initial;
   const double mu_min = std::min(options.tolerance, options.optimality_tolerance) / 10.0;
@@ -219,10 +222,15 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       result.status = OuterLoopStatus::kInterrupted;
       break;
     }
-    // The barrier parameter. Adaptive: chosen after the factorisation by the oracle while the
-    // iterates keep making progress (free mode), else monotone from 0.8 avg(s y) until they do.
+    // The barrier parameter. Once adaptive: chosen after the factorisation by the oracle while
+    // the iterates keep making progress (free mode), else monotone from 0.8 avg(s y) until they
+    // do.
     bool oracle = false;
-    if (options.adaptive_barrier && y.size() > 0) {
+    if (options.adaptive_barrier && !adaptive &&
+        short_steps >= options.short_steps_before_adaptive) {
+      adaptive = free_mode = true;
+    }
+    if (adaptive && y.size() > 0) {
       const double theta_now = Infeasibility(nlp, s);
       const double margin = 1e-5 * std::min(1.0, e0.max());
       const bool progress = std::all_of(
@@ -373,6 +381,7 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
       return acceptable(*theta_t, BarrierObjective(nlp, s_trial, mu), alpha, f_type);
     };
     double alpha = FractionToBoundary(s, ds, tau);
+    short_steps = alpha < options.short_step ? short_steps + 1 : 0;
     VectorXd step_z = dz, step_s = ds;
     bool accepted = false, f_type = false;
     int trials = 0;

@@ -31,13 +31,15 @@
 // (Levenberg-Marquardt on the penalised constraints) and the iteration goes on from there; a
 // restoration that ends above the tolerance and no more than 10% below where it started, or
 // where the previous one ended, stops the method (status stalled: locally infeasible).
-// The barrier parameter is adaptive by default (Nocedal, Wachter & Waltz 2009, as IPOPT's
+// The barrier parameter starts monotone: mu falls (to min(0.2 mu, mu^1.5)) each time the
+// barrier problem's KKT error is below 10 mu. That rule lowers mu at a rate set by the
+// gradient's scale, which shrinks with the time step, so on a fine mesh mu can reach a small
+// value far from the optimum; the fraction to the boundary then cuts every step short. After
+// a run of such short steps mu becomes adaptive (Nocedal, Wachter & Waltz 2009, as IPOPT's
 // mu_strategy=adaptive): while every iterate is acceptable to a filter of the earlier ones'
 // (f, theta) pairs (free mode), each iteration's mu is chosen by the quality function of the
-// step it gives (barrier_oracle.h). An iterate that is not acceptable starts a monotone phase
-// at mu = 0.8 avg(s y), where mu falls (to min(0.2 mu, mu^1.5)) each time the barrier
-// problem's KKT error is below 10 mu, until an iterate is acceptable again. With
-// adaptive_barrier false the method is monotone throughout.
+// step it gives (barrier_oracle.h); an iterate that is not acceptable starts a monotone phase
+// at mu = 0.8 avg(s y), until an iterate is acceptable again.
 //
 // Converged: the constraint violation max(|c|_inf, max(0, -g)) at or below `tolerance` and the
 // scaled KKT error (stationarity |grad L|_inf / s_d with IPOPT's s_d, and complementarity
@@ -56,11 +58,15 @@ struct InteriorPointOptions {
   double optimality_tolerance = 1e-6;  // scaled stationarity and complementarity
   int max_iterations = 500;
   double mu_initial = 0.1;
-  // The barrier parameter: adaptive (barrier_oracle.h, with a monotone fallback) or monotone.
+  // The barrier parameter: monotone until the fraction to the boundary has cut the step below
+  // short_step (of the Newton step) in short_steps_before_adaptive iterations in a row, the
+  // sign of a mu too small for the iterate; adaptive from then on (barrier_oracle.h, with its
+  // monotone fallback). adaptive_barrier false: monotone throughout.
   bool adaptive_barrier = true;
+  int short_steps_before_adaptive = 5;
+  double short_step = 0.3;
   // The adaptive barrier's largest centring parameter mu / avg(s y) (IPOPT's default is 100;
-  // 20 needed the fewest iterations over the benchmark's pendulum, cart-pole and quadrotor
-  // cases, docs/benchmarks.md).
+  // a smaller bound keeps mu within reach of the iterate's complementarity).
   double sigma_max = 20.0;
   // The equality rows' quasi-definite regularisation, relative: row i gets
   // delta_c (1 + |grad c_i|^2).

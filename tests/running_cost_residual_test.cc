@@ -2,7 +2,8 @@
 // cost 1/2 |r|^2 against c [(x - x_ref)' Q (x - x_ref) + (u - u_ref)' R (u - u_ref)] computed
 // from Q and R directly, the components against a hand-written product with non-symmetric
 // square roots (so a transposed weight would show), the Jet Jacobian against central
-// differences (its wrong Jacobians: tests/wrong_jacobian_test.cc).
+// differences (its wrong Jacobians: tests/wrong_jacobian_test.cc), and its exact Hessian
+// (running_cost_hessian.h) against differences of that Jacobian.
 #include "solver/residuals/running_cost_residual.h"
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/linalg/symmetric_sqrt.h"
+#include "solver/residuals/running_cost_hessian.h"
 #include "solver/residuals/autodiff.h"
 #include "tests/support/jacobian_check.h"
 
@@ -104,6 +106,54 @@ TEST_P(RunningCostTest, JacobianMatchesCentralDifferences) {
   // kJacobianTolerance: see tests/support/jacobian_check.h.
   const auto check = testing::CheckJacobians(*cost, kParams);
   EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
+}
+
+// RunningCostHessian against central differences of w' J from the autodiff Jacobian, over all
+// coordinates (x, u, h), with a weight vector of mixed signs. Steps 1e-5: truncation about
+// 1e-10 times the third derivatives (those of s(h), of order 10 here), rounding about
+// 1e-16 |J| / 1e-5; so 1e-7 relative to the largest entry.
+TEST_P(RunningCostTest, ExactHessianMatchesDifferencesOfTheJacobian) {
+  const bool weighted = GetParam();
+  auto cost = MakeAutoDiffCostFunction(RunningCostResidual(M(), N(), XRef(), URef(), weighted));
+  const RunningCostHessian exact(M(), N(), XRef(), URef(), weighted);
+  const Eigen::VectorXd w = (Eigen::VectorXd(5) << 0.9, -1.7, 0.4, 2.2, -0.6).finished();
+  std::vector<const double*> ptrs;
+  for (const auto& b : kParams) ptrs.push_back(b.data());
+  Eigen::MatrixXd h;
+  ASSERT_TRUE(exact.Evaluate(ptrs.data(), w.data(), &h));
+  ASSERT_EQ(h.rows(), 6);
+  // w' J as a 6-vector at `p`.
+  auto weighted_gradient = [&](const std::vector<std::vector<double>>& p) {
+    std::vector<double> r;
+    std::vector<std::vector<double>> j;
+    EXPECT_TRUE(testing::EvaluateResiduals(*cost, p, &r, &j));
+    Eigen::VectorXd g(6);
+    int k = 0;
+    for (size_t b = 0; b < p.size(); ++b) {
+      for (size_t c = 0; c < p[b].size(); ++c, ++k) {
+        g[k] = 0.0;
+        for (int i = 0; i < 5; ++i) g[k] += w[i] * j[b][size_t(i) * p[b].size() + c];
+      }
+    }
+    return g;
+  };
+  Eigen::MatrixXd differenced(6, 6);
+  int k = 0;
+  for (size_t b = 0; b < kParams.size(); ++b) {
+    for (size_t c = 0; c < kParams[b].size(); ++c, ++k) {
+      auto plus = kParams, minus = kParams;
+      plus[b][c] += 1e-5;
+      minus[b][c] -= 1e-5;
+      differenced.col(k) = (weighted_gradient(plus) - weighted_gradient(minus)) / 2e-5;
+    }
+  }
+  const double scale = std::max(1.0, differenced.lpNorm<Eigen::Infinity>());
+  EXPECT_LE((h - differenced).lpNorm<Eigen::Infinity>(), 1e-7 * scale)
+      << "exact\n" << h << "\ndifferenced\n" << differenced;
+  // Not time-weighted, the residual is linear: no curvature at all. Time-weighted, the (x, u)
+  // block is still zero and the h column is not.
+  EXPECT_EQ(h.topLeftCorner(5, 5).lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ(h.col(5).lpNorm<Eigen::Infinity>() > 0.1, weighted);
 }
 
 INSTANTIATE_TEST_SUITE_P(TimeWeighting, RunningCostTest, ::testing::Values(true, false),

@@ -33,11 +33,12 @@ std::function<bool(double*)> RawEvaluator(std::shared_ptr<const ceres::CostFunct
 
 ceres::ResidualBlockId PenalizedProblem::AddCost(std::unique_ptr<ceres::CostFunction> cost,
                                std::vector<double*> blocks, std::string label,
-                               std::string group) {
+                               std::string group,
+                               std::shared_ptr<const WeightedHessian> hessian) {
   std::shared_ptr<const ceres::CostFunction> raw(std::move(cost));
   auto counted = std::make_shared<FailureCountingCostFunction>(raw, label, failures_);
   costs_.push_back({std::move(label), std::move(group), raw->num_residuals(),
-                    RawEvaluator(raw, blocks), RawBlock{counted, blocks, nullptr}});
+                    RawEvaluator(raw, blocks), RawBlock{counted, blocks, std::move(hessian)}});
   costs_.back().id = problem_->AddResidualBlock(
       std::make_unique<CostTermResidual>(counted, state_).release(), nullptr, blocks);
   return costs_.back().id;

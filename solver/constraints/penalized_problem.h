@@ -81,9 +81,11 @@ class PenalizedProblem {
     return AddCost(MakeAutoDiffCostFunction(std::move(cost)), std::move(blocks),
                    std::move(label), std::move(group));
   }
+  // `hessian`: as AddEquality's.
   ceres::ResidualBlockId AddCost(std::unique_ptr<ceres::CostFunction> cost,
                                  std::vector<double*> blocks, std::string label,
-                                 std::string group = "nominal");
+                                 std::string group = "nominal",
+                                 std::shared_ptr<const WeightedHessian> hessian = nullptr);
 
   template <class Functor, penalized_detail::EnableIfFunctor<Functor> = 0>
   ceres::ResidualBlockId AddEquality(Functor constraint, std::vector<double*> blocks,

@@ -19,6 +19,7 @@
 #include "solver/residuals/dynamics_defect_residual.h"
 #include "solver/residuals/memoized_dynamics.h"
 #include "solver/residuals/minimum_time_residual.h"
+#include "solver/residuals/running_cost_hessian.h"
 #include "solver/residuals/running_cost_residual.h"
 #include "solver/residuals/terminal_cost_residual.h"
 #include "solver/transcription/output_transcription.h"
@@ -106,11 +107,15 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
   if (problem.running.enabled) {
     const Eigen::MatrixXd sq = SymmetricSqrt(problem.running.Q);
     const Eigen::MatrixXd sr = SymmetricSqrt(problem.running.R);
+    // One exact Hessian for every interval (the blocks differ only in their parameters).
+    const auto hessian = std::make_shared<const RunningCostHessian>(
+        sq, sr, problem.running.x_ref, problem.running.u_ref, problem.running.time_weighted);
     for (int i = 0; i + 1 < N; ++i) {
-      out->AddCost(RunningCostResidual(sq, sr, problem.running.x_ref, problem.running.u_ref,
-                                       problem.running.time_weighted),
+      out->AddCost(MakeAutoDiffCostFunction(RunningCostResidual(
+                       sq, sr, problem.running.x_ref, problem.running.u_ref,
+                       problem.running.time_weighted)),
                    {vars->state(i), vars->input(i), h},
-                   "running cost, interval " + std::to_string(i));
+                   "running cost, interval " + std::to_string(i), "nominal", hessian);
     }
   }
   if (problem.terminal.enabled) {

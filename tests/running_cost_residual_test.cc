@@ -115,7 +115,7 @@ TEST_P(RunningCostTest, JacobianMatchesCentralDifferences) {
 TEST_P(RunningCostTest, ExactHessianMatchesDifferencesOfTheJacobian) {
   const bool weighted = GetParam();
   auto cost = MakeAutoDiffCostFunction(RunningCostResidual(M(), N(), XRef(), URef(), weighted));
-  const RunningCostHessian exact(M(), N(), XRef(), URef(), weighted);
+  const RunningCostHessian exact(RunningCostResidual(M(), N(), XRef(), URef(), weighted));
   const Eigen::VectorXd w = (Eigen::VectorXd(5) << 0.9, -1.7, 0.4, 2.2, -0.6).finished();
   std::vector<const double*> ptrs;
   for (const auto& b : kParams) ptrs.push_back(b.data());

@@ -12,46 +12,41 @@
 #define DIRTREL_SOLVER_RESIDUALS_RUNNING_COST_HESSIAN_H_
 
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Core>
 
+#include "solver/residuals/running_cost_residual.h"
 #include "solver/residuals/weighted_hessian.h"
 
 namespace dirtrel {
 
 class RunningCostHessian final : public WeightedHessian {
  public:
-  // The same factors and references as the residual's.
-  RunningCostHessian(Eigen::MatrixXd sqrt_Q, Eigen::MatrixXd sqrt_R, Eigen::VectorXd x_ref,
-                     Eigen::VectorXd u_ref, bool time_weighted)
-      : sqrt_Q_(std::move(sqrt_Q)),
-        sqrt_R_(std::move(sqrt_R)),
-        x_ref_(std::move(x_ref)),
-        u_ref_(std::move(u_ref)),
-        time_weighted_(time_weighted) {}
+  // The second derivative of `residual`'s components.
+  explicit RunningCostHessian(RunningCostResidual residual) : r_(std::move(residual)) {}
 
   bool Evaluate(double const* const* p, const double* w, Eigen::MatrixXd* hessian) const override {
-    const Eigen::Index nx = x_ref_.size(), nu = u_ref_.size(), n = nx + nu + 1;
+    const Eigen::Index nx = r_.x_ref().size(), nu = r_.u_ref().size(), n = nx + nu + 1;
     hessian->setZero(n, n);
-    if (!time_weighted_) return true;
+    if (!r_.time_weighted()) return true;
     const double h = p[2][0];
     if (!(h > 0.0)) return false;  // as the residual: sqrt(2 h)
     const double s = std::sqrt(2.0 * h);
     const Eigen::Map<const Eigen::VectorXd> x(p[0], nx), u(p[1], nu), wx(w, nx), wu(w + nx, nu);
     Eigen::VectorXd mixed(nx + nu);
-    mixed << sqrt_Q_.transpose() * wx, sqrt_R_.transpose() * wu;  // A' w
+    mixed << r_.sqrt_Q().transpose() * wx, r_.sqrt_R().transpose() * wu;  // A' w
     mixed /= s;
     hessian->block(0, n - 1, nx + nu, 1) = mixed;
     hessian->block(n - 1, 0, 1, nx + nu) = mixed.transpose();
-    const double wv = wx.dot(sqrt_Q_ * (x - x_ref_)) + wu.dot(sqrt_R_ * (u - u_ref_));
+    const double wv =
+        wx.dot(r_.sqrt_Q() * (x - r_.x_ref())) + wu.dot(r_.sqrt_R() * (u - r_.u_ref()));
     (*hessian)(n - 1, n - 1) = -wv / (s * s * s);
     return true;
   }
 
  private:
-  const Eigen::MatrixXd sqrt_Q_, sqrt_R_;
-  const Eigen::VectorXd x_ref_, u_ref_;
-  const bool time_weighted_;
+  const RunningCostResidual r_;
 };
 
 }  // namespace dirtrel

@@ -34,6 +34,12 @@ class RunningCostResidual {
   }
   int NumResiduals() const { return int(x_ref_.size() + u_ref_.size()); }
 
+  const Eigen::MatrixXd& sqrt_Q() const { return sqrt_Q_; }
+  const Eigen::MatrixXd& sqrt_R() const { return sqrt_R_; }
+  const Eigen::VectorXd& x_ref() const { return x_ref_; }
+  const Eigen::VectorXd& u_ref() const { return u_ref_; }
+  bool time_weighted() const { return time_weighted_; }
+
   template <typename T>
   bool operator()(T const* const* p, T* residual) const {
     using sdk::Constant;

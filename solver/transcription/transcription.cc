@@ -107,14 +107,12 @@ void AddDirtranTerms(const Problem& problem, std::shared_ptr<const RobotModel> r
   if (problem.running.enabled) {
     const Eigen::MatrixXd sq = SymmetricSqrt(problem.running.Q);
     const Eigen::MatrixXd sr = SymmetricSqrt(problem.running.R);
+    const RunningCostResidual residual(sq, sr, problem.running.x_ref, problem.running.u_ref,
+                                       problem.running.time_weighted);
     // One exact Hessian for every interval (the blocks differ only in their parameters).
-    const auto hessian = std::make_shared<const RunningCostHessian>(
-        sq, sr, problem.running.x_ref, problem.running.u_ref, problem.running.time_weighted);
+    const auto hessian = std::make_shared<const RunningCostHessian>(residual);
     for (int i = 0; i + 1 < N; ++i) {
-      out->AddCost(MakeAutoDiffCostFunction(RunningCostResidual(
-                       sq, sr, problem.running.x_ref, problem.running.u_ref,
-                       problem.running.time_weighted)),
-                   {vars->state(i), vars->input(i), h},
+      out->AddCost(MakeAutoDiffCostFunction(residual), {vars->state(i), vars->input(i), h},
                    "running cost, interval " + std::to_string(i), "nominal", hessian);
     }
   }

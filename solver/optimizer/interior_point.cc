@@ -161,10 +161,9 @@ AugmentedLagrangianResult SolveInteriorPoint(PenalizedProblem* problem,
   std::vector<std::pair<double, double>> filter;
   double filter_mu = -1.0, theta_max = -1.0, theta_min = 0.0;
   double delta_w_last = 0.0;
-  // The adaptive barrier's mode and its progress filter of (f, theta) pairs (free mode goes on
-  // while each iterate is acceptable to it).
-  // It starts monotone; `adaptive` is set once the fraction to the boundary has cut the step
-  // short options.short_steps_before_adaptive times in a row.
+  // The barrier starts monotone; `adaptive` is set once the fraction to the boundary has cut
+  // the step short options.short_steps_before_adaptive times in a row. Adaptive, free mode
+  // goes on while each iterate is acceptable to the progress filter of (f, theta) pairs.
   bool adaptive = false, free_mode = false;
   int short_steps = 0;
   std::vector<std::pair<double, double>> progress_filter;

@@ -3,17 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/optimizer/fraction_to_boundary.h"
+
 namespace dirtrel {
 namespace {
-
-// The largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v (v > 0).
-double FractionToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv, double tau) {
-  double alpha = 1.0;
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (dv[i] < 0.0) alpha = std::min(alpha, -tau * v[i] / dv[i]);
-  }
-  return alpha;
-}
 
 constexpr double kSigmaTolerance = 1e-2;
 constexpr int kSections = 8;

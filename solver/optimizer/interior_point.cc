@@ -12,6 +12,7 @@
 
 #include "solver/interrupt.h"
 #include "solver/optimizer/barrier_oracle.h"
+#include "solver/optimizer/fraction_to_boundary.h"
 #include "solver/optimizer/lagrangian_hessian.h"
 #include "solver/optimizer/nlp_blocks.h"
 #include "solver/optimizer/symmetric_block_assembly.h"
@@ -36,15 +37,6 @@ double Violation(const NlpBlocks& nlp, std::string* worst) {
     }
   }
   return v;
-}
-
-// The largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v (v > 0).
-double FractionToBoundary(const VectorXd& v, const VectorXd& dv, double tau) {
-  double alpha = 1.0;
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (dv[i] < 0.0) alpha = std::min(alpha, -tau * v[i] / dv[i]);
-  }
-  return alpha;
 }
 
 // The barrier objective phi = f - mu sum log s and the infeasibility theta = |c|_1 +

@@ -68,6 +68,11 @@ std::unique_ptr<ceres::CostFunction> Cost(const BlockData& s, RobustRule rule,
   return MakeAutoDiffCostFunction(RobustObstacleResidual(Obstacle(), rule, s.nx, s.columns, eps));
 }
 
+std::unique_ptr<ceres::CostFunction> Analytic(const BlockData& s, RobustRule rule,
+                                              double eps = kFunnelSpreadEpsilon) {
+  return std::make_unique<RobustObstacleCostFunction>(Obstacle(), rule, s.nx, s.columns, eps);
+}
+
 class RobustObstacleValueTest : public ::testing::TestWithParam<double> {};
 
 TEST_P(RobustObstacleValueTest, PaperRuleMatchesClosedForm) {
@@ -144,8 +149,14 @@ TEST_P(RobustObstacleJacobianTest, JacobianMatchesCentralDifferences) {
   const int shape = std::get<1>(GetParam());
   const BlockData s = shape == 0 ? Make(3, 95) : (shape == 1 ? Make(4, 97) : Make(3, 95, 0.0));
   // kJacobianTolerance (1e-6 relative): see jacobian_check.h.
-  const auto check = testing::CheckJacobians(*Cost(s, rule), s.params());
-  EXPECT_TRUE(check.ok()) << check.max_error << " at " << check.worst;
+  testing::ExpectJacobiansMatchCentralDifferences(*Analytic(s, rule), *Cost(s, rule), s.params());
+}
+
+TEST_P(RobustObstacleJacobianTest, AnalyticAgreesWithAutodiff) {
+  const RobustRule rule = std::get<0>(GetParam());
+  const int shape = std::get<1>(GetParam());
+  const BlockData s = shape == 0 ? Make(3, 95) : (shape == 1 ? Make(4, 97) : Make(3, 95, 0.0));
+  testing::ExpectAnalyticAgreesWithAutodiff(*Analytic(s, rule), *Cost(s, rule), s.params());
 }
 
 INSTANTIATE_TEST_SUITE_P(RulesAndShapes, RobustObstacleJacobianTest,
@@ -169,8 +180,9 @@ std::vector<testing::ResidualCase> WrongJacobianCases() {
   const BlockData s = Make(3, 95);
   std::vector<testing::ResidualCase> cases;
   for (RobustRule rule : {RobustRule::kPaper, RobustRule::kSupport}) {
-    cases.push_back({rule == RobustRule::kPaper ? "Paper" : "Support",
-                     [s, rule] { return Cost(s, rule); }, s.params()});
+    const std::string name = rule == RobustRule::kPaper ? "Paper" : "Support";
+    cases.push_back({name, [s, rule] { return Cost(s, rule); }, s.params()});
+    cases.push_back({name + "Analytic", [s, rule] { return Analytic(s, rule); }, s.params()});
   }
   return cases;
 }

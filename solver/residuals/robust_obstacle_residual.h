@@ -11,6 +11,8 @@
 
 #include <vector>
 
+#include <ceres/cost_function.h>
+
 #include "solver/problem.h"
 #include "solver/residuals/closed_loop.h"
 #include "solver/residuals/funnel_spread.h"
@@ -55,11 +57,31 @@ class RobustObstacleResidual {
     return true;
   }
 
- private:
+ protected:  // shared with RobustObstacleCostFunction below, which derives from this functor
   const CircleObstacle o_;
   const RobustRule rule_;
   const int nx_, columns_;
   const double eps_;
+};
+
+// The same block with analytic Jacobians, for speed. With a = (p + sigma V(:, k) - c) at
+// (ix, iy), the paper point (k, sigma) has  d g = 2 a' (dp + sigma dV(:, k)), and by the
+// Daleckii-Krein derivative of V = sqrtm_eps(M), M = S S' = U diag(s^2 - eps^2) U',
+//
+//   d g / d S = 4 sigma C S,    C = U [G o sym(U' w e_k' U)] U',   G_jk = 1 / (s_j + s_k),
+//
+// w = a at (ix, iy) and 0 elsewhere (one adjoint of the square root per row, O(nx^2 c)).
+// The support rule: with q = S' grad g, n = sqrt(|q|^2 + eps^2),
+//
+//   d g / d x = grad g - 2 S q / n at (ix, iy),   d g / d S(ix|iy, :) = -2 (dx|dy) q' / n.
+//
+// Agrees with the autodiffed functor above to rounding (tests/robust_obstacle_residual_test.cc).
+class RobustObstacleCostFunction final : public ceres::CostFunction,
+                                         private RobustObstacleResidual {
+ public:
+  RobustObstacleCostFunction(const CircleObstacle& obstacle, RobustRule rule, int nx, int columns,
+                             double eps = kFunnelSpreadEpsilon);
+  bool Evaluate(double const* const* p, double* residual, double** jacobians) const override;
 };
 
 }  // namespace dirtrel

@@ -85,8 +85,13 @@ std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
     const CircleObstacle& o = problem.obstacles[k];
     const int last = o.last_knot < 0 ? N - 1 : o.last_knot;
     for (int i = o.first_knot; i <= last; ++i) {
-      add(LiftedTermKind::kInequality, i,
-          MakeAutoDiffCostFunction(RobustObstacleResidual(o, rs.rule, nx, c)),
+      std::unique_ptr<ceres::CostFunction> f;
+      if (analytic) {
+        f = std::make_unique<RobustObstacleCostFunction>(o, rs.rule, nx, c);
+      } else {
+        f = MakeAutoDiffCostFunction(RobustObstacleResidual(o, rs.rule, nx, c));
+      }
+      add(LiftedTermKind::kInequality, i, std::move(f),
           {{V::kState, i}, {V::kFunnel, i}},
           "robust obstacle " + std::to_string(k) + ", knot " + std::to_string(i),
           std::vector<double>(rs.rule == RobustRule::kPaper ? 2 * nx : 1,

@@ -6,6 +6,7 @@
 
 #include <ceres/jet.h>
 
+#include "solver/dynamics/dynamics_memo.h"
 #include "solver/dynamics/integrator.h"
 
 namespace dirtrel {
@@ -70,6 +71,9 @@ bool LinearizationCache::Compute(const RobotModel& robot, Integrator integrator,
   out->Z.assign(size_t(nx) * nz, 0.0);
   out->valid = false;
   out->has_derivatives = false;
+  // Every pass below evaluates the same integrator stages at the same values (only the lanes'
+  // seeds differ): the plugin is called once per stage, not once per stage and pass.
+  const ScopedDynamicsMemo memo;
   if (!derivatives) {
     // First-order Jets over z = (x, u, w).
     std::vector<Jet1> z(nz), next(nx);

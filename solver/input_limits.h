@@ -22,7 +22,9 @@
 //                      Where a bound is meant to be absent, write .inf, not 1e308.
 //   dirtrel_simulate   1 <= --substeps <= kMaxSubsteps, 0 <= --samples <= kMaxSamples, and a
 //                      simulated path of at most kMaxSimulationValues state entries
-//                      (((N - 1) substeps + 1) nx, checked when the plan is read)
+//                      (((N - 1) substeps + 1) nx, checked when the plan is read);
+//                      --gusts: at most kMaxGustAmplitudes amplitudes, 1 <= --trials <=
+//                      kMaxSamples, 1 <= --threads <= kMaxThreads
 //   robust.D           eigenvalues in [kMinDisturbanceEigenvalue, kMaxMagnitude] and
 //                      lambda_max / lambda_min <= kMaxDisturbanceConditioning. Below the floor
 //                      the funnel is numerically a point (DIRTREL is DIRTRAN at many times
@@ -45,6 +47,8 @@ constexpr std::uintmax_t kMaxProblemFileBytes = std::uintmax_t{1} << 20;    // 1
 constexpr std::uintmax_t kMaxSolutionFileBytes = std::uintmax_t{64} << 20;  // 64 MiB
 constexpr int kMaxSubsteps = 10000;
 constexpr int kMaxSamples = 10000;
+constexpr int kMaxGustAmplitudes = 100;
+constexpr int kMaxThreads = 256;
 constexpr long long kMaxSimulationValues = 10000000;  // 80 MB of doubles
 constexpr double kMaxMagnitude = 1e9;
 constexpr const char* kMaxMagnitudeText = "1e9";  // kMaxMagnitude as the messages write it

@@ -83,6 +83,45 @@ TEST(SimulateFlags, CountsAndTolerancesOutOfRangeNameTheFlag) {
   EXPECT_NE(ErrorOf(f).find("--solution is required"), std::string::npos);
 }
 
+TEST(SimulateFlags, GustFlagsAreParsedAndChecked) {
+  SimulateFlags f = Flags();
+  f.gusts = "0.1,0.2,0.5";
+  f.gust_z = 0.07;
+  f.trials = 30;
+  f.threads = 2;
+  f.gust_paths = 3;
+  const SimulateOptions o = ParseSimulateFlags(f);
+  EXPECT_EQ(o.gusts.amplitudes, (std::vector<double>{0.1, 0.2, 0.5}));
+  EXPECT_EQ(o.gusts.vertical, 0.07);
+  EXPECT_EQ(o.gusts.trials, 30);
+  EXPECT_EQ(o.gusts.threads, 2);
+  EXPECT_EQ(o.gusts.kept_paths, 3);
+  const std::pair<std::function<void(SimulateFlags*)>, std::string> cases[] = {
+      {[](SimulateFlags* f) { f->gusts = "0.1,0"; },
+       "--gusts=0.1,0: '0' is not a peak gust force > 0"},
+      {[](SimulateFlags* f) { f->gusts = "-0.2"; }, "'-0.2' is not a peak gust force > 0"},
+      {[](SimulateFlags* f) { f->gusts = "0.1,inf"; }, "'inf' is not a peak gust force"},
+      {[](SimulateFlags* f) { f->gusts = "x"; }, "'x' is not a peak gust force"},
+      {[](SimulateFlags* f) { f->gusts = ","; }, "--gusts=,: '' is not a peak gust force"},
+      {[](SimulateFlags* f) { f->trials = 0; }, "--trials=0: give 1 to 10000 gust trials"},
+      {[](SimulateFlags* f) { f->trials = -5; }, "--trials=-5: give 1 to 10000"},
+      {[](SimulateFlags* f) { f->threads = 0; }, "--threads=0: give 1 to 256 threads"},
+      {[](SimulateFlags* f) { f->gust_paths = 101; }, "--gust_paths=101: give 0 to 100"},
+      {[](SimulateFlags* f) { f->gust_z = -1; }, "--gust_z=-1: give the vertical gust's peak"},
+      {[](SimulateFlags* f) {
+         f->gusts = "0.1";
+         f->disturbance = "noise:1,1,1";
+       },
+       "--gusts with --disturbance=noise:1,1,1: the gust Monte Carlo draws its own"}};
+  for (const auto& [edit, phrase] : cases) {
+    SimulateFlags g = Flags();
+    edit(&g);
+    const std::string message = ErrorOf(g);
+    EXPECT_NE(message.find(phrase), std::string::npos)
+        << "expected '" << phrase << "' in " << message;
+  }
+}
+
 TEST(SimulateFlags, MalformedTextNamesTheFlag) {
   const std::pair<std::function<void(SimulateFlags*)>, std::string> cases[] = {
       {[](SimulateFlags* f) { f->sweep = "mu:0:1"; }, "--sweep=mu:0:1: use name:start:stop:step"},

@@ -12,6 +12,7 @@
 #include "solver/io/output_directory.h"
 #include "solver/simulation/closed_loop_output.h"
 #include "solver/simulation/comparison_plot.h"
+#include "solver/simulation/gust_mode.h"
 #include "solver/simulation/sample_mode.h"
 #include "solver/simulation/simulation_case.h"
 #include "solver/simulation/sweep_mode.h"
@@ -114,6 +115,7 @@ void RunCompareMode(const std::vector<SimulationCase>& cases,
 
 void Simulate(const SimulateOptions& options) {
   const SimulationSettings settings = SimulationSettingsOf(options);
+  CheckGustMode(settings);
   const std::vector<SimulationCase> cases = LoadSimulationCases(settings);
   CheckParameterNames(cases, options);
   EnsureDirectory(options.out);
@@ -122,6 +124,7 @@ void Simulate(const SimulateOptions& options) {
   if (options.compare && options.plot) RunCompareMode(cases, trials, settings);
   if (!options.sweep.parameter.empty()) RunSweepMode(cases, settings);
   if (options.samples > 0) RunSampleMode(cases, settings);
+  if (!options.gusts.amplitudes.empty()) RunGustMode(cases, settings);
 }
 
 }  // namespace dirtrel

@@ -56,6 +56,30 @@ void CheckTolerance(const char* flag, double value) {
   }
 }
 
+// --gusts: 1 to kMaxGustAmplitudes peak forces, each finite and > 0.
+std::vector<double> ParseGustAmplitudes(const std::string& text) {
+  const std::vector<std::string> items = SplitList(text);
+  if (items.size() > static_cast<size_t>(kMaxGustAmplitudes)) {
+    throw InputError("--gusts: " + std::to_string(items.size()) + " amplitudes, more than " +
+                     std::to_string(kMaxGustAmplitudes) +
+                     " (docs/problem_files.md, \"Input limits\"); run several studies");
+  }
+  std::vector<double> amplitudes;
+  for (const std::string& item : items) {
+    double a = 0.0;
+    if (!ParseNumber(item, &a) || !(a > 0.0) || !std::isfinite(a) || a > kMaxMagnitude) {
+      throw InputError("--gusts=" + text + ": '" + item +
+                       "' is not a peak gust force > 0 (N, at most " + kMaxMagnitudeText +
+                       "); give comma-separated amplitudes, e.g. --gusts=0.1,0.2,0.3,0.4,0.5");
+    }
+    amplitudes.push_back(a);
+  }
+  if (amplitudes.empty()) {
+    throw InputError("--gusts=" + text + ": no amplitudes; give e.g. --gusts=0.1,0.2,0.3");
+  }
+  return amplitudes;
+}
+
 }  // namespace
 
 SimulateOptions ParseSimulateFlags(const SimulateFlags& f) {
@@ -66,7 +90,25 @@ SimulateOptions ParseSimulateFlags(const SimulateFlags& f) {
   CheckRange("samples", f.samples, 0, kMaxSamples, "sampled runs");
   CheckTolerance("angle_tolerance", f.angle_tolerance);
   CheckTolerance("rate_tolerance", f.rate_tolerance);
+  CheckRange("trials", f.trials, 1, kMaxSamples, "gust trials per amplitude");
+  CheckRange("threads", f.threads, 1, kMaxThreads, "threads");
+  CheckRange("gust_paths", f.gust_paths, 0, f.trials, "kept gust paths (at most --trials)");
+  if (!(f.gust_z >= 0.0) || !std::isfinite(f.gust_z) || f.gust_z > kMaxMagnitude) {
+    throw InputError("--gust_z=" + FormatNumber(f.gust_z) +
+                     ": give the vertical gust's peak force, finite and >= 0 (N), e.g. 0.05");
+  }
   SimulateOptions o;
+  if (!f.gusts.empty()) {
+    o.gusts.amplitudes = ParseGustAmplitudes(f.gusts);
+    if (f.disturbance != "none" && !f.disturbance.empty()) {
+      throw InputError("--gusts with --disturbance=" + f.disturbance +
+                       ": the gust Monte Carlo draws its own disturbances; drop --disturbance");
+    }
+  }
+  o.gusts.vertical = f.gust_z;
+  o.gusts.trials = f.trials;
+  o.gusts.threads = f.threads;
+  o.gusts.kept_paths = f.gust_paths;
   o.solutions = SplitList(f.solution);
   o.labels = SplitList(f.labels);
   o.set = ParseParameterAssignments(f.set, "--set");

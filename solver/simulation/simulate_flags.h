@@ -10,9 +10,12 @@
 // Text forms: --solution, --labels comma-separated; --u_lower, --u_upper, --goal
 // comma-separated numbers (parse_number.h, -inf and inf allowed); --set name=value,...
 // (plant_parameters.h); --disturbance (disturbance_spec.h); --sweep name:start:stop:step
-// (parameter_sweep.h); --sample_parameter name:lo:hi (sample_mode.h). Limits
-// (solver/input_limits.h): 1 <= substeps <= kMaxSubsteps, 0 <= samples <= kMaxSamples, the
-// tolerances >= 0.
+// (parameter_sweep.h); --sample_parameter name:lo:hi (sample_mode.h); --gusts comma-separated
+// amplitudes in N (gust_mode.h). Limits (solver/input_limits.h): 1 <= substeps <= kMaxSubsteps,
+// 0 <= samples <= kMaxSamples, the tolerances >= 0; 1 to kMaxGustAmplitudes amplitudes, each
+// finite and > 0, --gust_z finite and >= 0, 1 <= trials <= kMaxSamples, 1 <= threads <=
+// kMaxThreads, 0 <= gust_paths <= trials; --gusts and a --disturbance other than none exclude
+// each other.
 #ifndef DIRTREL_SOLVER_SIMULATION_SIMULATE_FLAGS_H_
 #define DIRTREL_SOLVER_SIMULATION_SIMULATE_FLAGS_H_
 
@@ -33,6 +36,12 @@ struct SimulateFlags {
   int samples = 0;
   std::string sample_parameter;
   bool compare = false;
+  // The gust Monte Carlo: --gusts (empty: none), --gust_z, --trials, --threads, --gust_paths.
+  std::string gusts;
+  double gust_z = GustStudyOptions().vertical;
+  int trials = GustStudyOptions().trials;
+  int threads = GustStudyOptions().threads;
+  int gust_paths = GustStudyOptions().kept_paths;
   std::string out = "out/simulate";
   double angle_tolerance = SimulateOptions().angle_tolerance;
   double rate_tolerance = SimulateOptions().rate_tolerance;

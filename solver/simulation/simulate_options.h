@@ -23,6 +23,15 @@
 
 namespace dirtrel {
 
+// The gust Monte Carlo (gust_mode.h): --gusts, --gust_z, --trials, --threads, --gust_paths.
+struct GustStudyOptions {
+  std::vector<double> amplitudes;  // peak horizontal gusts (N); empty: no gust Monte Carlo
+  double vertical = 0.05;          // peak vertical gust (N)
+  int trials = 100;                // per amplitude
+  int threads = 1;                 // the result does not depend on it
+  int kept_paths = 0;              // trials 0 .. kept_paths-1 written to gust_paths.csv
+};
+
 struct SimulateOptions {
   std::vector<std::string> solutions;  // solution.json files, simulated under equal conditions
   std::vector<std::string> labels;     // their names in outputs; empty: each plan's method
@@ -39,6 +48,7 @@ struct SimulateOptions {
   int samples = 0;               // funnel samples (0: none)
   SampleSpec sample;             // the parameter drawn per sample
   bool compare = false;          // compare.png: the plans and closed loops overlaid
+  GustStudyOptions gusts;        // the gust Monte Carlo (amplitudes empty: none)
   std::string out;               // the output directory (created if missing)
   // The swing-up success criterion (success_criterion.h), used when angle_state or rate_state
   // is not empty or swing_up_tolerance_given; otherwise the verdict is per state, from the

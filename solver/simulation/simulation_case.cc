@@ -18,14 +18,6 @@
 namespace dirtrel {
 namespace {
 
-// The plant as the plan's model, then options.set, then `extra` (a sweep value or a sample).
-void ConfigurePlant(const SimulationCase& c, const SimulationSettings& settings,
-                    const ParameterAssignments& extra) {
-  ApplyParameters(c.plant.get(), c.plan.parameters, c.path + " (parameters)");
-  ApplyParameters(c.plant.get(), settings.options.set, "--set");
-  ApplyParameters(c.plant.get(), extra, "plant parameter");
-}
-
 // The states named or indexed by `flag` ("theta,1", "none", or "" for `default_name`).
 std::vector<int> ParseStates(const std::string& flag, const char* flag_name,
                              const char* default_name, const std::vector<std::string>& names) {
@@ -47,6 +39,13 @@ std::vector<int> ParseStates(const std::string& flag, const char* flag_name,
 }
 
 }  // namespace
+
+void ConfigurePlant(const SimulationCase& c, const SimulationSettings& settings,
+                    const ParameterAssignments& extra) {
+  ApplyParameters(c.plant.get(), c.plan.parameters, c.path + " (parameters)");
+  ApplyParameters(c.plant.get(), settings.options.set, "--set");
+  ApplyParameters(c.plant.get(), extra, "plant parameter");
+}
 
 SimulationSettings SimulationSettingsOf(const SimulateOptions& options) {
   SimulationSettings settings;

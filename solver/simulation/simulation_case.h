@@ -68,6 +68,11 @@ struct SimulationCase {
 // goal of the wrong size, unknown states.
 std::vector<SimulationCase> LoadSimulationCases(const SimulationSettings& settings);
 
+// Sets c's plant to the plan's parameters, then options.set, then `extra` (a sweep value or a
+// sample). @throws InputError if the robot refuses one.
+void ConfigurePlant(const SimulationCase& c, const SimulationSettings& settings,
+                    const ParameterAssignments& extra);
+
 // A run's outcome.
 struct SimulationTrial {
   ClosedLoopTrajectory run;

@@ -7,13 +7,17 @@
 //   dirtrel_simulate --solution=out/pendulum_dirtrel/solution.json
 //       --problem=data/problems/pendulum.yaml --samples=25 --sample_parameter=m:0.8:1.2
 //       --out=out/funnel
+//   dirtrel_simulate --solution=A/solution.json,B/solution.json --labels=dirtran,dirtrel2
+//       --problem=data/problems/quadrotor_forest.yaml --gusts=0.1,0.2,0.3,0.4,0.5 --trials=100
+//       --threads=2 --out=out/gusts
 //
 // A thin main: the flags become a SimulateOptions (ParseSimulateFlags, simulate_flags.h), and
 // Simulate (solver/simulation/simulate.h) does the rest. Every run writes DIR/simulation.csv
 // and DIR/simulation.json (simulation_<label>.* for several solutions) and prints a verdict
 // line. --sweep adds sweep.csv, sweep.json, sweep.png and a printed table (sweep_mode.h);
 // --samples adds funnel.png (funnel_<label>.png), funnel.json and the coverage fraction
-// (sample_mode.h); --compare adds compare.png.
+// (sample_mode.h); --compare adds compare.png; --gusts adds gusts.csv, gusts.json and a printed
+// table of collisions (gust_mode.h).
 //
 // Exit codes: 0 the simulations ran (a failed swing-up is a result, success = false, not an
 // error); 2 bad input (unreadable solution or problem file, unknown parameter, malformed
@@ -50,6 +54,16 @@ DEFINE_int32(samples, 0, "Number of sampled closed-loop runs for the funnel plot
 DEFINE_string(sample_parameter, "",
               "Parameter drawn uniformly per sample, name:lo:hi (e.g. m:0.8:1.2).");
 DEFINE_bool(compare, false, "Write compare.png: the plans (and their closed loops) overlaid.");
+DEFINE_string(gusts, "",
+              "Gust Monte Carlo: peak horizontal gust forces in N, comma-separated (e.g. "
+              "0.1,0.2,0.3,0.4,0.5); each trial's gust is drawn once and flown by every "
+              "solution; needs --problem with obstacles. Writes gusts.csv and gusts.json.");
+DEFINE_double(gust_z, dirtrel::SimulateFlags().gust_z, "Gust Monte Carlo: peak vertical gust (N).");
+DEFINE_int32(trials, dirtrel::SimulateFlags().trials, "Gust Monte Carlo: trials per amplitude.");
+DEFINE_int32(threads, dirtrel::SimulateFlags().threads,
+             "Gust Monte Carlo: threads (the results do not depend on it).");
+DEFINE_int32(gust_paths, dirtrel::SimulateFlags().gust_paths,
+             "Gust Monte Carlo: write the paths of the first K trials to gust_paths.csv.");
 DEFINE_string(out, "out/simulate", "Output directory.");
 DEFINE_double(angle_tolerance, dirtrel::SimulateFlags().angle_tolerance,
               "Swing-up success: |wrap(angle(T) - goal)| <= this (rad). This flag or any of "
@@ -76,6 +90,7 @@ int main(int argc, char** argv) {
       "  dirtrel_simulate --solution=DIR/solution.json --problem=FILE [--set=m=1.2]\n"
       "                   [--disturbance=noise:2] [--sweep=mu:0:0.5:0.001]\n"
       "                   [--samples=25 --sample_parameter=m:0.8:1.2] [--out=DIR]\n"
+      "                   [--gusts=0.1,0.2 --trials=100 --threads=2]\n"
       "exit codes: 0 simulated (a failed swing-up is success=false, still 0), 2 bad input,\n"
       "1 unexpected internal error",
       [] {
@@ -95,6 +110,11 @@ int main(int argc, char** argv) {
         f.samples = FLAGS_samples;
         f.sample_parameter = FLAGS_sample_parameter;
         f.compare = FLAGS_compare;
+        f.gusts = FLAGS_gusts;
+        f.gust_z = FLAGS_gust_z;
+        f.trials = FLAGS_trials;
+        f.threads = FLAGS_threads;
+        f.gust_paths = FLAGS_gust_paths;
         f.out = FLAGS_out;
         f.angle_tolerance = FLAGS_angle_tolerance;
         f.rate_tolerance = FLAGS_rate_tolerance;

@@ -44,12 +44,12 @@ bool ToDouble(const std::string& text, double* out) {
 // One "flag=value" line into `f`; unknown flags and values gflags would refuse are skipped.
 void Set(const std::string& flag, const std::string& value, dirtrel::SimulateFlags* f) {
   std::string* const texts[] = {
-      &f->solution,    &f->labels,    &f->problem,     &f->u_lower, &f->u_upper,
-      &f->goal,        &f->set,       &f->disturbance, &f->sweep,   &f->sample_parameter,
-      &f->angle_state, &f->rate_state};
+      &f->solution,    &f->labels,     &f->problem,     &f->u_lower, &f->u_upper,
+      &f->goal,        &f->set,        &f->disturbance, &f->sweep,   &f->sample_parameter,
+      &f->angle_state, &f->rate_state, &f->gusts};
   const char* const text_names[] = {
-      "solution", "labels",      "problem", "u_lower",          "u_upper",     "goal",
-      "set",      "disturbance", "sweep",   "sample_parameter", "angle_state", "rate_state"};
+      "solution",    "labels", "problem",          "u_lower",     "u_upper",    "goal", "set",
+      "disturbance", "sweep",  "sample_parameter", "angle_state", "rate_state", "gusts"};
   for (size_t i = 0; i < sizeof(texts) / sizeof(texts[0]); ++i) {
     if (flag == text_names[i]) *texts[i] = value;
   }
@@ -61,6 +61,10 @@ void Set(const std::string& flag, const std::string& value, dirtrel::SimulateFla
   }
   if (flag == "substeps") ToInt(value, &f->substeps);
   if (flag == "samples") ToInt(value, &f->samples);
+  if (flag == "trials") ToInt(value, &f->trials);
+  if (flag == "threads") ToInt(value, &f->threads);
+  if (flag == "gust_paths") ToInt(value, &f->gust_paths);
+  if (flag == "gust_z") ToDouble(value, &f->gust_z);
   if (flag == "angle_tolerance") ToDouble(value, &f->angle_tolerance);
   if (flag == "rate_tolerance") ToDouble(value, &f->rate_tolerance);
 }

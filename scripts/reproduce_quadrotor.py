@@ -2,7 +2,8 @@
 """Reproduces the paper's quadrotor gust study (section 6.3: Tables 1 and 2, Fig. 6).
 
 Usage: scripts/reproduce_quadrotor.py [--build build] [--out out/quadrotor] [--reuse DIR]
-           [--trials 100] [--threads 2] [--seed 1] [--dirtrel_timeout SECONDS]
+           [--trials 100] [--threads 2] [--seed 1] [--collision_tolerance M]
+           [--dirtrel_timeout SECONDS]
            [--solve_threads N] [--knots N] [--dirtrel_flag=--inner_solver=projected ...]
            [--docs DIR]
 
@@ -191,6 +192,8 @@ def simulate(args, solves):
            "--gusts=" + ",".join(f"{a:g}" for a in AMPLITUDES), f"--gust_z={GUST_Z:g}",
            f"--trials={args.trials}", f"--threads={args.threads}", f"--seed={args.seed}",
            f"--gust_paths={args.fig_samples}", "--out=" + rel(mc_dir), "--noplot"]
+    if args.collision_tolerance is not None:
+        cmd.append(f"--collision_tolerance={args.collision_tolerance:g}")
     print("$ " + shell_line(cmd), flush=True)
     r = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     print(r.stdout, end="", flush=True)
@@ -212,15 +215,17 @@ def count_text(cell):
     return text + (f" ({cell['diverged']} diverged)" if cell["diverged"] else "")
 
 
-def tables(mc, solves, trials):
+def tables(mc, solves, trials, margin):
     """(markdown, csv rows) of Tables 1 and 2 and the solve summary."""
     by_name = {s.name: s for s in solves}
     md = []
     rows = []
     for title, names in (("Table 1", ["dirtran", "dirtrel1", "dirtrel2"]),
                          ("Table 2", ["inflated", "dirtrel2"])):
+        caption = (f"; the inflated DIRTRAN problem's radii grown by {margin:.6g} m"
+                   if "inflated" in names else "")
         md.append(f"**{title}**: collisions in {trials} trials (ours) and per 100 trials "
-                  "(paper)\n")
+                  f"(paper){caption}\n")
         header = ["peak gust (N)"]
         for n in names:
             header += [by_name[n].label() + ", ours", "paper"]
@@ -355,6 +360,9 @@ def main():
     ap.add_argument("--trials", type=int, default=100, help="gust trials per amplitude")
     ap.add_argument("--threads", type=int, default=2, help="threads of the Monte Carlo")
     ap.add_argument("--seed", type=int, default=1, help="the gusts' seed")
+    ap.add_argument("--collision_tolerance", type=float, metavar="M",
+                    help="dirtrel_simulate --collision_tolerance: how deep (m) a path may enter "
+                         "a tree without counting (default: the problem's solver.tolerance)")
     ap.add_argument("--dirtrel_timeout", type=float, metavar="SECONDS",
                     help="interrupt each DIRTREL solve after this long (its best iterate is "
                          "flown, marked NOT converged)")
@@ -402,7 +410,8 @@ def main():
           "(the paper's code: 0.04689 m)", flush=True)
     if margin <= 0:
         print("warning: the DIRTREL-2 plan touches or enters a tree at a knot: the inflated "
-              "problem is the DIRTRAN problem with radii grown by 0", flush=True)
+              "problem is the DIRTRAN problem with radii grown by 0 (Table 2 says so)",
+              flush=True)
         margin = 0.0
     inflated_path = os.path.join(args.out, "quadrotor_forest_inflated.yaml")
     inflated_problem(base_text, margin, inflated_path)
@@ -418,7 +427,7 @@ def main():
     mc_time = time.monotonic() - t0
 
     # 4. Tables and Fig. 6.
-    md, rows = tables(mc, solves, args.trials)
+    md, rows = tables(mc, solves, args.trials, margin)
     notes = (f"\nGusts: peak |w_x| = |w_y| = the amplitude, |w_z| = {GUST_Z:g} N, "
              f"band-limited noise over {mc['duration']:g} s, trial k of seed {args.seed} flown "
              f"by every plan; {mc['substeps']} RK4 substeps per interval, thrusts clamped to "

@@ -101,6 +101,15 @@ TEST_F(GustMode, AStraightPlanThroughATreeCollidesInEveryTrial) {
   EXPECT_NE(csv.find("\n0.1,a,6,6,0,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n0.5,b,6,6,0,"), std::string::npos) << csv;
   EXPECT_NE(r.output.find("gusts 0.5 N: a 6/6 collide"), std::string::npos) << r.output;
+  // The path can be at most 0.3 m (the radius) inside this tree: with --collision_tolerance=0.5
+  // no trial counts as a collision, and the rule says where its tolerance came from.
+  const RunResult lenient = Simulate(WriteFile("through.yaml", Problem(kTreeOnTheLine)), out,
+                                     "--gusts=0.5 --trials=6 --collision_tolerance=0.5");
+  ASSERT_EQ(lenient.exit_code, 0) << lenient.output;
+  EXPECT_NE(ReadAll(out + "/gusts.csv").find("\n0.5,a,6,0,0,"), std::string::npos);
+  EXPECT_NE(lenient.output.find("clearance below -0.5 m (--collision_tolerance)"),
+            std::string::npos)
+      << lenient.output;
 }
 
 TEST_F(GustMode, APlanFarFromTheTreesCollidesInNoTrialAndKeepsItsDistance) {

@@ -96,6 +96,10 @@ TEST(SimulateFlags, GustFlagsAreParsedAndChecked) {
   EXPECT_EQ(o.gusts.trials, 30);
   EXPECT_EQ(o.gusts.threads, 2);
   EXPECT_EQ(o.gusts.kept_paths, 3);
+  EXPECT_FALSE(o.gusts.tolerance.has_value());  // the problem's solver.tolerance
+  f.collision_tolerance = 0.01;
+  f.collision_tolerance_given = true;
+  EXPECT_EQ(ParseSimulateFlags(f).gusts.tolerance, 0.01);
   const std::pair<std::function<void(SimulateFlags*)>, std::string> cases[] = {
       {[](SimulateFlags* f) { f->gusts = "0.1,0"; },
        "--gusts=0.1,0: '0' is not a peak gust force > 0"},
@@ -112,7 +116,12 @@ TEST(SimulateFlags, GustFlagsAreParsedAndChecked) {
          f->gusts = "0.1";
          f->disturbance = "noise:1,1,1";
        },
-       "--gusts with --disturbance=noise:1,1,1: the gust Monte Carlo draws its own"}};
+       "--gusts with --disturbance=noise:1,1,1: the gust Monte Carlo draws its own"},
+      {[](SimulateFlags* f) {
+         f->collision_tolerance = -0.01;
+         f->collision_tolerance_given = true;
+       },
+       "--collision_tolerance=-0.01: give a depth >= 0"}};
   for (const auto& [edit, phrase] : cases) {
     SimulateFlags g = Flags();
     edit(&g);

@@ -40,7 +40,7 @@ GustMonteCarloSpec SpecOf(const std::vector<SimulationCase>& cases,
   spec.trials = o.gusts.trials;
   spec.threads = o.gusts.threads;
   spec.seed = o.seed;
-  spec.tolerance = settings.path.tolerance;
+  spec.tolerance = o.gusts.tolerance.value_or(settings.path.tolerance);
   spec.kept_paths = o.gusts.kept_paths;
   // One gust for every plan: drawn over the longest plan.
   spec.gusts.duration = 0.0;
@@ -224,10 +224,12 @@ void RunGustMode(const std::vector<SimulationCase>& cases, const SimulationSetti
       spec.trials, Join(amplitudes).c_str(), FormatValue(spec.vertical).c_str(),
       FormatValue(spec.gusts.duration).c_str(), static_cast<unsigned long long>(spec.seed),
       spec.threads);
+  const std::string source =
+      o.gusts.tolerance ? std::string("--collision_tolerance") : o.problem + ", solver.tolerance";
   std::printf(
-      "collision: clearance below -%s m (%s, solver.tolerance) on any segment between "
-      "RK4 substeps, %zu obstacles, the whole flight\n",
-      FormatValue(spec.tolerance).c_str(), o.problem.c_str(), settings.path.obstacles.size());
+      "collision: clearance below -%s m (%s) on any segment between RK4 substeps, %zu "
+      "obstacles, the whole flight\n",
+      FormatValue(spec.tolerance).c_str(), source.c_str(), settings.path.obstacles.size());
   for (const SimulationCase& c : cases) {
     if (!c.plan.converged) {
       Warn(c.label + ": " + c.path + " is not a converged plan" + ConvergenceNote(c) +

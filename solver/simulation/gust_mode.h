@@ -6,6 +6,10 @@
 //       --problem=data/problems/quadrotor_forest.yaml --gusts=0.1,0.2,0.3,0.4,0.5
 //       --gust_z=0.05 --trials=100 --threads=2 --seed=1 --out=DIR
 //
+// A trial collides when its path comes closer than -tolerance to an obstacle
+// (obstacle_clearance.h), tolerance = --collision_tolerance, by default the problem's
+// solver.tolerance (1e-6 m unless the file sets it).
+//
 // Outputs, each written atomically into DIR:
 //   gusts.csv        amplitude,label,trials,collisions,diverged,min_clearance,median_clearance,
 //                    mean_clearance (one row per amplitude and plan; clearances in m, over the

@@ -109,6 +109,14 @@ SimulateOptions ParseSimulateFlags(const SimulateFlags& f) {
   o.gusts.trials = f.trials;
   o.gusts.threads = f.threads;
   o.gusts.kept_paths = f.gust_paths;
+  if (f.collision_tolerance_given) {
+    if (!(f.collision_tolerance >= 0.0) || !std::isfinite(f.collision_tolerance)) {
+      throw InputError("--collision_tolerance=" + FormatNumber(f.collision_tolerance) +
+                       ": give a depth >= 0 in m that a path may enter an obstacle without "
+                       "counting as a collision (default: the problem's solver.tolerance)");
+    }
+    o.gusts.tolerance = f.collision_tolerance;
+  }
   o.solutions = SplitList(f.solution);
   o.labels = SplitList(f.labels);
   o.set = ParseParameterAssignments(f.set, "--set");

@@ -14,8 +14,8 @@
 // amplitudes in N (gust_mode.h). Limits (solver/input_limits.h): 1 <= substeps <= kMaxSubsteps,
 // 0 <= samples <= kMaxSamples, the tolerances >= 0; 1 to kMaxGustAmplitudes amplitudes, each
 // finite and > 0, --gust_z finite and >= 0, 1 <= trials <= kMaxSamples, 1 <= threads <=
-// kMaxThreads, 0 <= gust_paths <= trials; --gusts and a --disturbance other than none exclude
-// each other.
+// kMaxThreads, 0 <= gust_paths <= trials, --collision_tolerance finite and >= 0; --gusts and a
+// --disturbance other than none exclude each other.
 #ifndef DIRTREL_SOLVER_SIMULATION_SIMULATE_FLAGS_H_
 #define DIRTREL_SOLVER_SIMULATION_SIMULATE_FLAGS_H_
 
@@ -42,6 +42,8 @@ struct SimulateFlags {
   int trials = GustStudyOptions().trials;
   int threads = GustStudyOptions().threads;
   int gust_paths = GustStudyOptions().kept_paths;
+  double collision_tolerance = 1e-6;
+  bool collision_tolerance_given = false;  // else the problem's solver.tolerance
   std::string out = "out/simulate";
   double angle_tolerance = SimulateOptions().angle_tolerance;
   double rate_tolerance = SimulateOptions().rate_tolerance;

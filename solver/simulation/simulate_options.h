@@ -11,6 +11,7 @@
 #define DIRTREL_SOLVER_SIMULATION_SIMULATE_OPTIONS_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct GustStudyOptions {
   int trials = 100;                // per amplitude
   int threads = 1;                 // the result does not depend on it
   int kept_paths = 0;              // trials 0 .. kept_paths-1 written to gust_paths.csv
+  // m: a trial collides when its clearance is below -tolerance; unset: the problem's
+  // solver.tolerance.
+  std::optional<double> tolerance;
 };
 
 struct SimulateOptions {

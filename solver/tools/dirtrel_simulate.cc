@@ -64,6 +64,9 @@ DEFINE_int32(threads, dirtrel::SimulateFlags().threads,
              "Gust Monte Carlo: threads (the results do not depend on it).");
 DEFINE_int32(gust_paths, dirtrel::SimulateFlags().gust_paths,
              "Gust Monte Carlo: write the paths of the first K trials to gust_paths.csv.");
+DEFINE_double(collision_tolerance, dirtrel::SimulateFlags().collision_tolerance,
+              "Gust Monte Carlo: a trial collides when its path comes closer than "
+              "-collision_tolerance (m) to an obstacle (default: the problem's solver.tolerance).");
 DEFINE_string(out, "out/simulate", "Output directory.");
 DEFINE_double(angle_tolerance, dirtrel::SimulateFlags().angle_tolerance,
               "Swing-up success: |wrap(angle(T) - goal)| <= this (rad). This flag or any of "
@@ -115,6 +118,9 @@ int main(int argc, char** argv) {
         f.trials = FLAGS_trials;
         f.threads = FLAGS_threads;
         f.gust_paths = FLAGS_gust_paths;
+        f.collision_tolerance = FLAGS_collision_tolerance;
+        f.collision_tolerance_given =
+            !gflags::GetCommandLineFlagInfoOrDie("collision_tolerance").is_default;
         f.out = FLAGS_out;
         f.angle_tolerance = FLAGS_angle_tolerance;
         f.rate_tolerance = FLAGS_rate_tolerance;

@@ -271,6 +271,32 @@ TEST(ReducedFunnel, JacobianMatchesCentralDifferencesBothWays) {
   }
 }
 
+// The Gauss-Newton matrix of weighted rows, summed output by output without forming J, against
+// J' diag(w) J of the formed Jacobian; weights 0 on every other output (an inactive
+// inequality) and on one row of a kept output.
+TEST(ReducedFunnel, WeightedGramIsJtWJ) {
+  for (const Case& c : Cases()) {
+    SCOPED_TRACE(c.name);
+    ReducedFunnel f(c.problem, c.robot, c.problem.knots);
+    ASSERT_TRUE(f.Evaluate(c.y.data(), true));
+    Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(f.num_rows(), 0.5, 2.0);
+    const auto& outputs = f.outputs();
+    for (size_t o = 0; o < outputs.size(); o += 2) {
+      w.segment(outputs[o].first_row, outputs[o].rows).setZero();
+    }
+    if (outputs.size() > 1) w[outputs[1].first_row] = 0.0;
+    const Eigen::MatrixXd J = f.Jacobian();
+    const Eigen::MatrixXd reference = J.transpose() * w.asDiagonal() * J;
+    ASSERT_GT(reference.norm(), 0.0);
+    // The same products summed in another order: 1e-12 relative.
+    EXPECT_LE(RelativeError(f.WeightedGram(w), reference), 1e-12);
+  }
+  ReducedFunnel f(Cases().front().problem, Cases().front().robot, Cases().front().problem.knots);
+  ASSERT_TRUE(f.Evaluate(Cases().front().y.data(), true));
+  EXPECT_THROW(f.WeightedGram(Eigen::VectorXd::Ones(f.num_rows() + 1)), std::logic_error);
+  EXPECT_THROW(f.WeightedGram(-Eigen::VectorXd::Ones(f.num_rows())), std::logic_error);
+}
+
 // A stage with a wrong Jacobian (values unchanged, so central differences see the truth).
 class ScaledArgument final : public ceres::CostFunction {
  public:

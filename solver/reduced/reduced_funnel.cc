@@ -194,16 +194,24 @@ void ReducedFunnel::RequireJacobians() const {
   }
 }
 
-Eigen::MatrixXd ReducedFunnel::Tangent(const Eigen::MatrixXd& dY) const {
+void ReducedFunnel::Recursions(const Eigen::MatrixXd& dY, std::vector<Eigen::MatrixXd>* dP,
+                               std::vector<Eigen::MatrixXd>* dS) const {
   RequireJacobians();
   const Eigen::Index k = dY.cols();
-  std::vector<Eigen::MatrixXd> dP(size_t(N_), Eigen::MatrixXd::Zero(funnel_.packed_size(), k));
-  std::vector<Eigen::MatrixXd> dS(size_t(N_), Eigen::MatrixXd::Zero(nx_ * funnel_.columns(), k));
-  for (int i = N_ - 2; i >= 0; --i)
-    dP[size_t(i)] = -Push(riccati_[size_t(i)], kRiccatiSelf, dY, dP, dS);
-  for (int i = 0; i + 1 < N_; ++i) {
-    dS[size_t(i + 1)] = -Push(funnel_defect_[size_t(i)], kFunnelSelf, dY, dP, dS);
+  dP->assign(size_t(N_), Eigen::MatrixXd::Zero(funnel_.packed_size(), k));
+  dS->assign(size_t(N_), Eigen::MatrixXd::Zero(nx_ * funnel_.columns(), k));
+  for (int i = N_ - 2; i >= 0; --i) {
+    (*dP)[size_t(i)] = -Push(riccati_[size_t(i)], kRiccatiSelf, dY, *dP, *dS);
   }
+  for (int i = 0; i + 1 < N_; ++i) {
+    (*dS)[size_t(i + 1)] = -Push(funnel_defect_[size_t(i)], kFunnelSelf, dY, *dP, *dS);
+  }
+}
+
+Eigen::MatrixXd ReducedFunnel::Tangent(const Eigen::MatrixXd& dY) const {
+  std::vector<Eigen::MatrixXd> dP, dS;
+  Recursions(dY, &dP, &dS);
+  const Eigen::Index k = dY.cols();
   Eigen::MatrixXd out(num_rows_, k);
   for (size_t o = 0; o < outputs_.size(); ++o) {
     out.middleRows(outputs_[o].first_row, outputs_[o].rows) =
@@ -231,6 +239,24 @@ Eigen::MatrixXd ReducedFunnel::Adjoint(const Eigen::MatrixXd& W) const {
     Pull(riccati_[size_t(i)], kRiccatiSelf, nu, &gY, &gP, &gS);
   }
   return gY;
+}
+
+Eigen::MatrixXd ReducedFunnel::WeightedGram(const Eigen::VectorXd& weights) const {
+  if (weights.size() != num_rows_ || (weights.array() < 0.0).any()) {
+    throw std::logic_error("ReducedFunnel::WeightedGram: give one weight >= 0 per output row");
+  }
+  const int n = num_variables();
+  const Eigen::MatrixXd dY = Eigen::MatrixXd::Identity(n, n);
+  std::vector<Eigen::MatrixXd> dP, dS;
+  Recursions(dY, &dP, &dS);
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
+  for (size_t o = 0; o < outputs_.size(); ++o) {
+    const Eigen::VectorXd w = weights.segment(outputs_[o].first_row, outputs_[o].rows);
+    if (!(w.array() > 0.0).any()) continue;
+    const Eigen::MatrixXd rows = w.cwiseSqrt().asDiagonal() * Push(output_terms_[o], -1, dY, dP, dS);
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
+  }
+  return gram.selfadjointView<Eigen::Lower>();
 }
 
 Eigen::MatrixXd ReducedFunnel::Jacobian() const {

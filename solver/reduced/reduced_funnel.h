@@ -87,6 +87,10 @@ class ReducedFunnel {
   // The whole reduced Jacobian (num_rows x num_variables): adjoint sweeps, one per row, or
   // tangent sweeps, one per column, whichever are fewer.
   Eigen::MatrixXd Jacobian() const;
+  // J' diag(weights) J (num_variables square; weights >= 0, one per row) by one tangent sweep
+  // per column, without forming J; outputs whose rows all weigh 0 cost nothing beyond the
+  // recursions' sweep. std::logic_error for a wrong size or a negative weight.
+  Eigen::MatrixXd WeightedGram(const Eigen::VectorXd& weights) const;
 
  private:
   // A lifted term's residual and Jacobians at the last evaluation point.
@@ -94,6 +98,9 @@ class ReducedFunnel {
     std::vector<double> residual;
     std::vector<RowMajorMatrix> jacobian;  // per argument (rows x argument size)
   };
+  // The tangent sweep's recursions: dP (backward) and dS (forward) for the columns of dY.
+  void Recursions(const Eigen::MatrixXd& dY, std::vector<Eigen::MatrixXd>* dP,
+                  std::vector<Eigen::MatrixXd>* dS) const;
   // sum over the term's arguments other than `skip` of J_a d_a, d_a the argument's rows of
   // the tangent (dY, dP, dS).
   Eigen::MatrixXd Push(int term, int skip, const Eigen::MatrixXd& dY,

@@ -50,13 +50,11 @@ bool ReducedRobustPart::Evaluate(double* cost, Eigen::VectorXd* gradient) {
 
 bool ReducedRobustPart::GaussNewton(Eigen::MatrixXd* JtJ) {
   ReducedEvaluation& e = *problem_->evaluation;
-  if (!e.Prepare(e.Point(*vars_), true)) return false;
+  if (!e.PrepareSweeps(e.Point(*vars_))) return false;
   Eigen::VectorXd r, slope;
   if (!Map(&r, &slope)) return false;
-  const Eigen::MatrixXd J = slope.asDiagonal() * e.jacobian();
-  *JtJ = Eigen::MatrixXd::Zero(J.cols(), J.cols());
-  JtJ->selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
-  *JtJ = JtJ->selfadjointView<Eigen::Lower>();
+  // (diag(phi') J_o)'(diag(phi') J_o); an inactive inequality row (phi' = 0) adds nothing.
+  *JtJ = e.funnel().WeightedGram(slope.cwiseAbs2());
   return JtJ->allFinite();
 }
 

@@ -5,7 +5,8 @@
 //
 //   J'r = J_o' W,     W_k = phi_k'(o_k) phi_k(o_k),
 //
-// is one adjoint sweep of ReducedFunnel; J_o itself is formed only for GaussNewton.
+// is one adjoint sweep of ReducedFunnel. J_o itself is never formed: GaussNewton sums
+// J_o' diag(phi'^2) J_o over the active rows from tangent sweeps (ReducedFunnel::WeightedGram).
 #ifndef DIRTREL_SOLVER_REDUCED_REDUCED_ROBUST_PART_H_
 #define DIRTREL_SOLVER_REDUCED_REDUCED_ROBUST_PART_H_
 

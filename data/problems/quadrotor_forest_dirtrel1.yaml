@@ -5,6 +5,8 @@
 #
 # Robust obstacle constraints: with method dirtrel every tree is also enforced on the funnel,
 # at x_i +- col(E_i^1/2) (rule: paper) or on the ellipsoid's exact support (rule: support).
+# This file uses the support rule: the 24 paper points of a 12-state funnel can all clear a
+# tree while the ellipsoid overlaps it (docs/quadrotor.md, "Which robust rule").
 # Without --initial_guess the run first solves DIRTRAN on this file in the same run;
 # --initial_guess=<the DIRTRAN solution.json> starts from a plan solved before.
 
@@ -62,4 +64,10 @@ robust:
   D: {diag: [0.04, 0.04, 0.0025]}
   E1: {diag: [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4,
               1.0e-4, 1.0e-4]}
-  rule: paper
+  rule: support
+
+# DIRTREL's solver: the reduced formulation (DIRTRAN's variables only) with the quasi-Newton
+# step, the fastest DIRTREL here (docs/quadrotor.md, "What converges").
+solver:
+  formulation: reduced
+  dirtrel_inner_solver: quasi_newton

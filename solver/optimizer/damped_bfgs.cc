@@ -30,8 +30,14 @@ BfgsUpdate DampedBfgsUpdate(const Eigen::VectorXd& s, const Eigen::VectorXd& t,
   }
   B->noalias() -= Bs * Bs.transpose() / sBs;
   B->noalias() += q * q.transpose() / sq;
-  // Symmetric to rounding, as the formula is.
-  *B = 0.5 * (*B + B->transpose()).eval();
+  // Symmetric to rounding, as the formula is (in place: no n x n temporary).
+  for (Eigen::Index j = 0; j < B->cols(); ++j) {
+    for (Eigen::Index i = j + 1; i < B->rows(); ++i) {
+      const double v = 0.5 * ((*B)(i, j) + (*B)(j, i));
+      (*B)(i, j) = v;
+      (*B)(j, i) = v;
+    }
+  }
   return kind;
 }
 

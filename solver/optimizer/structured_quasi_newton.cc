@@ -25,8 +25,9 @@ bool EvaluateSparse(ceres::Problem* problem, const StructuredQuasiNewtonOptions&
                     bool jacobian, SparsePart* out) {
   out->cost = 0.0;
   if (jacobian) {
-    out->gradient = Eigen::VectorXd::Zero(n);
-    out->gauss_newton = Eigen::MatrixXd::Zero(n, n);
+    // In place: the n x n storage of an earlier evaluation is reused.
+    out->gradient.setZero(n);
+    out->gauss_newton.setZero(n, n);
   }
   // Ceres reads an empty residual block list as "all of them".
   if (options.sparse_residuals.empty()) return true;
@@ -48,7 +49,7 @@ bool EvaluateSparse(ceres::Problem* problem, const StructuredQuasiNewtonOptions&
       crs.num_rows, crs.num_cols, int(crs.values.size()), crs.rows.data(), crs.cols.data(),
       crs.values.data());
   const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
-  out->gauss_newton = Eigen::MatrixXd(JtJ);
+  out->gauss_newton = JtJ;
   return out->gradient.allFinite() && out->gauss_newton.allFinite();
 }
 
@@ -116,6 +117,10 @@ StructuredQuasiNewtonSummary SolveStructuredQuasiNewton(
   double F = sparse.cost + dense_cost;
   summary.initial_cost = summary.final_cost = F;
   double mu = options.initial_mu, nu = 2.0;
+  // The iteration's n x n matrices, allocated once.
+  Eigen::MatrixXd H, M;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  SparsePart trial;
 
   while (summary.iterations() < options.max_iterations) {
     if (options.stop_requested && options.stop_requested()) {
@@ -128,10 +133,10 @@ StructuredQuasiNewtonSummary SolveStructuredQuasiNewton(
       summary.message = "gradient tolerance";
       break;
     }
-    const Eigen::MatrixXd H = (sparse.gauss_newton + B)(free, free);
-    Eigen::MatrixXd M = H;
+    H = (sparse.gauss_newton + B)(free, free);
+    M = H;
     M.diagonal() += mu * H.diagonal().cwiseMax(1e-6).cwiseMin(1e32);
-    const Eigen::LLT<Eigen::MatrixXd> llt(M);
+    llt.compute(M);
     if (llt.info() != Eigen::Success) {
       ++summary.unsuccessful_steps;
       mu *= nu;
@@ -148,7 +153,6 @@ StructuredQuasiNewtonSummary SolveStructuredQuasiNewton(
     const Eigen::VectorXd p_free = p(free);
     const double predicted = -(g.dot(p_free) + 0.5 * p_free.dot(H * p_free));
     parameters.Set(y + p);
-    SparsePart trial;
     double trial_dense = 0.0;
     const bool evaluated = EvaluateSparse(problem, options, n, false, &trial) &&
                            dense->Evaluate(&trial_dense, nullptr);
@@ -165,7 +169,7 @@ StructuredQuasiNewtonSummary SolveStructuredQuasiNewton(
       const double change = F - trial_F;
       y += p;
       F = trial_F;
-      sparse = std::move(trial);
+      std::swap(sparse, trial);
       dense_gradient = std::move(trial_gradient);
       summary.final_cost = F;
       mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3));

@@ -253,7 +253,8 @@ Eigen::MatrixXd ReducedFunnel::WeightedGram(const Eigen::VectorXd& weights) cons
   for (size_t o = 0; o < outputs_.size(); ++o) {
     const Eigen::VectorXd w = weights.segment(outputs_[o].first_row, outputs_[o].rows);
     if (!(w.array() > 0.0).any()) continue;
-    const Eigen::MatrixXd rows = w.cwiseSqrt().asDiagonal() * Push(output_terms_[o], -1, dY, dP, dS);
+    const Eigen::MatrixXd rows =
+        w.cwiseSqrt().asDiagonal() * Push(output_terms_[o], -1, dY, dP, dS);
     gram.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
   }
   return gram.selfadjointView<Eigen::Lower>();

@@ -91,8 +91,7 @@ std::vector<LiftedTerm> MakeLiftedTerms(const Problem& problem,
       } else {
         f = MakeAutoDiffCostFunction(RobustObstacleResidual(o, rs.rule, nx, c));
       }
-      add(LiftedTermKind::kInequality, i, std::move(f),
-          {{V::kState, i}, {V::kFunnel, i}},
+      add(LiftedTermKind::kInequality, i, std::move(f), {{V::kState, i}, {V::kFunnel, i}},
           "robust obstacle " + std::to_string(k) + ", knot " + std::to_string(i),
           std::vector<double>(rs.rule == RobustRule::kPaper ? 2 * nx : 1,
                               std::max(1e-3, problem.solver.barrier_delta * o.radius * o.radius)));

@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
+#include "solver/linalg/regularized_sqrtm.h"
 #include "solver/linalg/row_major.h"
 
 namespace dirtrel {
@@ -46,12 +45,10 @@ bool RobustObstacleCostFunction::Evaluate(double const* const* p, double* residu
   }
 
   // V = sqrtm_eps(S S') = U diag(s - eps) U', s = sqrt(max(l, 0) + eps^2) (regularized_sqrtm.h).
-  const Eigen::MatrixXd M = S * S.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (M + M.transpose()));
-  if (eig.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd& U = eig.eigenvectors();
-  const Eigen::VectorXd s = (eig.eigenvalues().array().max(0.0) + eps_ * eps_).sqrt();
-  const Eigen::MatrixXd V = U * (s.array() - eps_).matrix().asDiagonal() * U.transpose();
+  const sqrtm_detail::Decomposition d = sqrtm_detail::Decompose(S * S.transpose(), eps_);
+  const Eigen::MatrixXd& U = d.U;
+  const Eigen::VectorXd& s = d.s;
+  const Eigen::MatrixXd V = sqrtm_detail::Value(d, eps_);
   Eigen::MatrixXd G(nx, nx);
   for (int j = 0; j < nx; ++j) {
     for (int k = 0; k < nx; ++k) G(j, k) = 1.0 / (s[j] + s[k]);

@@ -9,22 +9,29 @@
 namespace dirtrel {
 namespace {
 
-// The parameter s in [0, 1] of the point of [a, b] closest to c (0 for a point segment).
-double ClosestParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                        const Eigen::Vector2d& c) {
+// The point of [a, b] closest to the obstacle's centre: its parameter s in [0, 1] (0 for a
+// point segment) and its clearance |q - c| - r.
+struct ClosestPoint {
+  double s = 0.0;
+  double clearance = 0.0;
+};
+ClosestPoint Closest(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const CircleObstacle& obstacle) {
+  const Eigen::Vector2d c(obstacle.cx, obstacle.cy);
   const Eigen::Vector2d d = b - a;
   const double length2 = d.squaredNorm();
-  if (!(length2 > 0.0)) return 0.0;
-  return std::clamp((c - a).dot(d) / length2, 0.0, 1.0);
+  ClosestPoint p;
+  if (length2 > 0.0) p.s = std::clamp((c - a).dot(d) / length2, 0.0, 1.0);
+  const Eigen::Vector2d q = a + p.s * d;
+  p.clearance = std::hypot(q.x() - c.x(), q.y() - c.y()) - obstacle.radius;
+  return p;
 }
 
 }  // namespace
 
 double SegmentClearance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                         const CircleObstacle& obstacle) {
-  const Eigen::Vector2d c(obstacle.cx, obstacle.cy);
-  const Eigen::Vector2d q = a + ClosestParameter(a, b, c) * (b - a);
-  return std::hypot(q.x() - c.x(), q.y() - c.y()) - obstacle.radius;
+  return Closest(a, b, obstacle).clearance;
 }
 
 ObstacleClearance PathClearance(const std::vector<CircleObstacle>& obstacles,
@@ -39,20 +46,17 @@ ObstacleClearance PathClearance(const std::vector<CircleObstacle>& obstacles,
                        ", " + std::to_string(ob.iy) + " but the run has " +
                        std::to_string(run.x.cols()) + " states; check the problem's obstacles");
     }
-    const Eigen::Vector2d c(ob.cx, ob.cy);
     Eigen::Vector2d a(run.x(0, ob.ix), run.x(0, ob.iy));
     // One segment per pair of consecutive samples; a lone sample is the segment [a, a].
     for (int k = std::min(1, samples - 1); k < samples; ++k) {
       const Eigen::Vector2d b(run.x(k, ob.ix), run.x(k, ob.iy));
-      const double s = ClosestParameter(a, b, c);
-      const Eigen::Vector2d q = a + s * (b - a);
-      const double clearance = std::hypot(q.x() - c.x(), q.y() - c.y()) - ob.radius;
-      if (result.obstacle < 0 || clearance < result.clearance || std::isnan(clearance)) {
-        result.clearance = clearance;
+      const ClosestPoint p = Closest(a, b, ob);
+      if (result.obstacle < 0 || p.clearance < result.clearance || std::isnan(p.clearance)) {
+        result.clearance = p.clearance;
         result.obstacle = static_cast<int>(o);
         const double ta = run.t[std::max(0, k - 1)];
-        result.time = ta + s * (run.t[k] - ta);
-        if (std::isnan(clearance)) break;
+        result.time = ta + p.s * (run.t[k] - ta);
+        if (std::isnan(p.clearance)) break;
       }
       a = b;
     }
